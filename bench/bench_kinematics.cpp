@@ -8,12 +8,15 @@
 //     --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
 
 #include "solepath/kinematics/robot.hpp"
+#include "solepath/kinematics/rotation.hpp"
 #include "solepath/kinematics/stages.hpp"
 
 namespace {
@@ -56,6 +59,54 @@ Robot ur5e_robot() {
   return robot;
 }
 
+/// The same-machine baseline: the foundation's first OPW inverse (kinematics/src/opw.cpp at commit
+/// a3de56d), a plain per-solution evaluation of the same closed form (std::atan2/acos/sin/cos per
+/// branch, Eigen rotations and the ZYZ extraction for the wrist). The load on a shared machine
+/// moves absolute figures by a factor of two or more; the ratio to this baseline does not.
+std::array<Joints, 8> plain_inverse(const Robot& robot, const Eigen::Isometry3d& T) {
+  std::array<Joints, 8> solutions;
+  Joints none;
+  none.fill(std::numeric_limits<double>::quiet_NaN());
+  solutions.fill(none);
+  const OpwParameters& p = robot.opw;
+  const Eigen::Matrix3d R = T.linear();
+  const Eigen::Vector3d C = T.translation() - p.c4 * R.col(2);
+  const double psi3 = std::atan2(p.a2, p.c3);
+  const double k = std::hypot(p.a2, p.c3);
+  const double rho2 = C.x() * C.x() + C.y() * C.y();
+  if (rho2 < p.b * p.b) return solutions;
+  const double r = std::sqrt(std::max(rho2 - p.b * p.b, 0.0));
+  const double azimuth = std::atan2(C.y(), C.x());
+  for (int shoulder = 0; shoulder < 2; ++shoulder) {
+    const double cx1 = shoulder == 0 ? r : -r;
+    const double q1 = azimuth - std::atan2(p.b, cx1);
+    const double u = cx1 - p.a1, w = C.z() - p.c1;
+    double cos_gamma = (u * u + w * w - p.c2 * p.c2 - k * k) / (2 * p.c2 * k);
+    if (std::abs(cos_gamma) > 1 + 1e-12) continue;
+    cos_gamma = std::clamp(cos_gamma, -1.0, 1.0);
+    const double gamma_abs = std::acos(cos_gamma);
+    for (int elbow = 0; elbow < 2; ++elbow) {
+      const double gamma = (elbow == 0) == (shoulder == 0) ? gamma_abs : -gamma_abs;
+      const double q3 = gamma - psi3;
+      const double q2 =
+          std::atan2(u, w) - std::atan2(k * std::sin(gamma), p.c2 + k * std::cos(gamma));
+      const Eigen::Matrix3d R_arm =
+          (Eigen::AngleAxisd(q1, Eigen::Vector3d::UnitZ()) *
+           Eigen::AngleAxisd(q2 + q3, Eigen::Vector3d::UnitY()))
+              .toRotationMatrix();
+      const Eigen::Vector3d wrist = to_zyz(R_arm.transpose() * R);
+      const int index = 4 * shoulder + 2 * elbow;
+      solutions[index] = from_model_joints(robot, {q1, q2, q3, wrist[0], wrist[1], wrist[2]});
+      solutions[index + 1] =
+          from_model_joints(robot, {q1, q2, q3, wrist[0] + kPi, -wrist[1], wrist[2] + kPi});
+      for (int i : {index, index + 1}) {
+        for (double& angle : solutions[i]) angle = wrap_angle(angle);
+      }
+    }
+  }
+  return solutions;
+}
+
 /// Reachable flange poses from random joints (a fixed seed, so runs compare).
 std::vector<Eigen::Isometry3d> random_poses(const Robot& robot, int count) {
   std::mt19937 rng(5);
@@ -93,6 +144,15 @@ void run_fk(benchmark::State& state, const Robot& robot) {
 }
 
 void BM_IkAll8Opw(benchmark::State& state) { run_ik(state, kr6_robot()); }
+void BM_IkAll8OpwPlainBaseline(benchmark::State& state) {
+  const Robot robot = kr6_robot();
+  const auto poses = random_poses(robot, 1024);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto solutions = plain_inverse(robot, poses[i++ & 1023]);
+    benchmark::DoNotOptimize(solutions);
+  }
+}
 void BM_IkAll8OpwPaper(benchmark::State& state) { run_ik(state, paper_robot()); }
 void BM_IkAll8Ur(benchmark::State& state) { run_ik(state, ur5e_robot()); }
 void BM_FkOpw(benchmark::State& state) { run_fk(state, kr6_robot()); }
@@ -124,6 +184,7 @@ void BM_BranchSearch1000x8x36(benchmark::State& state) {
 }
 
 BENCHMARK(BM_IkAll8Opw);
+BENCHMARK(BM_IkAll8OpwPlainBaseline);
 BENCHMARK(BM_IkAll8OpwPaper);
 BENCHMARK(BM_IkAll8Ur);
 BENCHMARK(BM_FkOpw);

@@ -304,20 +304,22 @@ SafetyReport check_program_safety(const kinematics::Trajectory& trajectory,
   }
 
   // The branch: the configuration of the first process row (ik keeps one for the whole path).
-  std::size_t reference = 0;
+  // The path's spacing: the median chord between neighbouring process rows.
+  std::size_t reference = rows.size();
   std::vector<double> process_chords;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].segment != kinematics::Segment::process) continue;
-    if (process_chords.empty() && (i == 0 || rows[i - 1].segment != kinematics::Segment::process)) {
-      reference = i;
-    }
-    if (i > 0) {
+    if (reference == rows.size()) reference = i;
+    if (i > 0 && rows[i - 1].segment == kinematics::Segment::process) {
       process_chords.push_back(
           (rows[i].T_base_tcp.translation() - rows[i - 1].T_base_tcp.translation()).norm());
     }
   }
+  if (reference == rows.size()) {
+    report.problems.push_back("the trajectory has no process rows");
+    return report;
+  }
   report.configuration = kinematics::configuration_index(robot, rows[reference].q);
-  // The path's own spacing: neighbouring path points are this far apart.
   double spacing = INFINITY;
   if (!process_chords.empty()) {
     std::nth_element(process_chords.begin(),

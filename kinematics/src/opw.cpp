@@ -139,7 +139,7 @@ int opw_inverse(const OpwParameters& p, const Eigen::Isometry3d& T_base_flange,
     if (planar_ok) {
       cos_phi = (w * p.c3 + u * p.a2) / (L * k);
       sin_phi = (u * p.c3 - w * p.a2) / (L * k);
-      const double norm = std::hypot(c2_cos_k, p.c2 * sin_gamma);
+      const double norm = std::sqrt(c2_cos_k * c2_cos_k + p.c2 * p.c2 * sin_gamma * sin_gamma);
       cos_theta = c2_cos_k / norm;
       sin_theta = p.c2 * sin_gamma / norm;
     }

@@ -23,8 +23,8 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180;
 
-// Grid and search sizes: about 1250 cheap scores, 6 refinements and 6 full solves, a few hundred
-// ms for the paper's 146 poses.
+// Grid and search sizes: about 1250 cheap scores on a subset of the poses, 6 refinements scored
+// on every pose, and 6 full solves: under a second for the paper's 146 poses.
 constexpr int kRadii = 8;
 constexpr int kAzimuths = 13;
 constexpr int kTurns = 12;            // rotations about z, every 30 deg
@@ -67,7 +67,8 @@ class Search {
     centre_ /= double(poses_.size());
     const int n = int(poses_.size());
     const int m = std::min(n, kScoredPoses);
-    for (int i = 0; i < m; ++i) scored_.push_back(int(std::size_t(i) * n / m));
+    for (int i = 0; i < m; ++i) subset_.push_back(int(std::size_t(i) * n / m));
+    for (int i = 0; i < n; ++i) all_.push_back(i);
     spins_ = spin == Spin::free ? kScoredSpins : 1;
   }
 
@@ -83,6 +84,7 @@ class Search {
   /// configuration serves.
   double score(Candidate& c) {
     ++evaluated_;
+    const std::vector<int>& scored_ = all_poses_ ? all_ : subset_;
     const Eigen::Isometry3d T_base = T_base_part(c);
     std::array<double, 8> worst;
     worst.fill(std::numeric_limits<double>::infinity());
@@ -143,6 +145,8 @@ class Search {
   }
 
   int evaluated() const { return evaluated_; }
+  /// Score every pose from now on (refinement), not the grid's subset.
+  void score_all_poses() { all_poses_ = true; }
 
  private:
   const std::vector<Eigen::Isometry3d>& poses_;
@@ -151,7 +155,8 @@ class Search {
   double z_;
   double margin_;
   Eigen::Vector2d centre_;
-  std::vector<int> scored_;
+  std::vector<int> subset_, all_;  // the poses scored on the grid, and in refinement
+  bool all_poses_ = false;
   int spins_ = 1;
   int evaluated_ = 0;
 };
@@ -203,11 +208,18 @@ Placement place_part(const std::vector<Eigen::Isometry3d>& T_part_tcp, double pa
 
   Placement best;
   best.clearance = -1;
-  std::string last_error;
+  std::string first_error;  // of the best-scored candidate that failed
   const int refined = std::min<int>(kRefined, int(grid.size()));
+  search.score_all_poses();
   for (int i = 0; i < refined; ++i) {
+    search.score(grid[i]);  // on every pose now
     const Candidate c = search.refine(grid[i], dr / 2, dalpha / 2, dtheta / 2, r_max, alpha_max);
-    if (c.score < 0) continue;  // even the cheap bound fails somewhere
+    if (c.score < 0) {  // even the cheap bound fails somewhere
+      if (first_error.empty()) {
+        first_error = "every configuration misses " + number(-100 * c.score) + " % of the poses";
+      }
+      continue;
+    }
     Cell placed = cell;
     placed.T_base_part = search.T_base_part(c);
     try {
@@ -218,7 +230,7 @@ Placement place_part(const std::vector<Eigen::Isometry3d>& T_part_tcp, double pa
         best.path = std::move(path);
       }
     } catch (const std::runtime_error& e) {
-      last_error = e.what();
+      if (first_error.empty()) first_error = e.what();
     }
   }
   best.evaluated = search.evaluated();
@@ -227,8 +239,7 @@ Placement place_part(const std::vector<Eigen::Isometry3d>& T_part_tcp, double pa
         "placement: no place on the table (table_z_mm = " + number(options.table_z_mm) +
         ", within " + number(options.azimuth_range_deg) + " deg of the base x axis) serves every "
         "pose on one branch" +
-        (last_error.empty() ? std::string(" (the scored poses are out of reach or limits)")
-                            : " (best candidate: " + last_error + ")"));
+        (first_error.empty() ? std::string() : " (best candidate: " + first_error + ")"));
   }
   return best;
 }

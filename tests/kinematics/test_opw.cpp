@@ -362,6 +362,12 @@ struct Worst {
   int worst_kind = -1, worst_solution = -1;
 };
 
+std::string to_sci(double value) {
+  std::ostringstream out;
+  out << std::setprecision(3) << value;
+  return out.str();
+}
+
 std::string to_text(const Joints& q) {
   std::ostringstream out;
   out << std::setprecision(17) << "{" << q[0] << ", " << q[1] << ", " << q[2] << ", " << q[3]
@@ -454,8 +460,8 @@ TEST(OpwAccuracy, HundredThousandPosesPerPresetIncludingSingularNeighbourhoods) 
     EXPECT_EQ(w.order_wrong, 0);
     EXPECT_LT(w.own_joint_rad, tol::joint_rad);
     EXPECT_GT(w.regular, 50000);
-    RecordProperty(robot.name + "_worst_mm", std::to_string(w.mm));
-    RecordProperty(robot.name + "_worst_rad", std::to_string(w.rad));
+    RecordProperty(robot.name + "_worst_mm", accuracy::to_sci(w.mm));
+    RecordProperty(robot.name + "_worst_rad", accuracy::to_sci(w.rad));
   }
 }
 

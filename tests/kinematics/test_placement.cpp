@@ -59,7 +59,8 @@ TEST(Placement, FindsAPlacementOnTheTableWithTheToolDown) {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (const auto& T : poses) centre += T.translation();
   centre = placed.T_base_part * (centre / double(poses.size()));
-  EXPECT_LE(std::abs(std::atan2(centre.y(), centre.x())), options.azimuth_range_deg * pi / 180 + 1e-9);
+  EXPECT_LE(std::abs(std::atan2(centre.y(), centre.x())),
+            options.azimuth_range_deg * pi / 180 + 1e-9);
 }
 
 TEST(Placement, NoWorseThanRandomPlacementsOfTheSameFamily) {
@@ -70,7 +71,8 @@ TEST(Placement, NoWorseThanRandomPlacementsOfTheSameFamily) {
   PlacementOptions options;
   const Placement placed = place_part(poses, 0, robot, Cell{}, IkOptions{}, Spin::free, options);
   std::mt19937 rng(8);
-  std::uniform_real_distribution<double> radius(150, 650), azimuth(-pi / 2, pi / 2), turn(0, 2 * pi);
+  std::uniform_real_distribution<double> radius(150, 650), azimuth(-pi / 2, pi / 2);
+  std::uniform_real_distribution<double> turn(0, 2 * pi);
   double best_random = -1;
   int solved = 0;
   for (int sample = 0; sample < 20; ++sample) {
@@ -79,8 +81,8 @@ TEST(Placement, NoWorseThanRandomPlacementsOfTheSameFamily) {
     cell.T_base_part.linear() = Eigen::AngleAxisd(t, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     cell.T_base_part.translation() = Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0);
     try {
-      best_random =
-          std::max(best_random, solve_ik(poses, robot, cell, IkOptions{}, Spin::free).min_clearance);
+      const JointPath path = solve_ik(poses, robot, cell, IkOptions{}, Spin::free);
+      best_random = std::max(best_random, path.min_clearance);
       ++solved;
     } catch (const std::runtime_error&) {
     }

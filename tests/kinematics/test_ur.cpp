@@ -111,6 +111,12 @@ Joints sample_joints(const UrParameters& p, std::mt19937& rng, int kind) {
   return q;
 }
 
+std::string to_sci(double value) {
+  std::ostringstream out;
+  out << std::setprecision(3) << value;
+  return out.str();
+}
+
 std::string to_text(const Joints& q) {
   std::ostringstream out;
   out << std::setprecision(17) << "{" << q[0] << ", " << q[1] << ", " << q[2] << ", " << q[3]
@@ -163,8 +169,8 @@ TEST(Ur, HundredThousandPosesPerPresetIncludingSingularNeighbourhoods) {
     EXPECT_EQ(order_wrong, 0);
     EXPECT_LT(worst_joint, tol::joint_rad);
     EXPECT_GT(regular, 50000);
-    RecordProperty(robot.name + "_worst_mm", std::to_string(worst_mm));
-    RecordProperty(robot.name + "_worst_rad", std::to_string(worst_rad));
+    RecordProperty(robot.name + "_worst_mm", to_sci(worst_mm));
+    RecordProperty(robot.name + "_worst_rad", to_sci(worst_rad));
   }
 }
 

@@ -23,10 +23,10 @@ CliResult cli(const std::string& args, const std::string& name) { return run_cli
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-/// Five good samples and one file that is not a mesh, in a folder of the test's own (`name`):
+/// Five good samples and one file that is not a mesh, in a folder of the test's own (`folder`):
 /// ctest runs tests in parallel.
-fs::path make_samples(const std::string& name) {
-  const fs::path dir = own_dir(name);
+fs::path make_samples(const std::string& folder) {
+  const fs::path dir = own_dir(folder);
   const std::pair<const char*, const char*> samples[] = {
       {"paper", "--shape paper"},
       {"classic", "--shape classic"},

@@ -208,9 +208,10 @@ TEST(Report, SmallestMarginIsIksClearance) {
   const kinematics::Robot robot = io::load_robot(report["robot"]["name"].get<std::string>());
   const io::CsvTable joints = io::read_csv(out / "debug/06_ik/state_joints.csv");
   double least = INFINITY;
+  const std::size_t j1 = joints.column("j1_rad");  // j1_rad .. j6_rad follow each other
   for (std::size_t r = 0; r < joints.rows(); ++r) {
     kinematics::Joints q{};
-    for (int j = 0; j < 6; ++j) q[j] = joints.number(r, joints.column("j" + std::to_string(j + 1) + "_rad"));
+    for (int j = 0; j < 6; ++j) q[j] = joints.number(r, j1 + j);
     least = std::min(least, pipeline::joint_margin(robot, q).margin);
   }
   EXPECT_NEAR(least, report["ik"]["min_clearance"].get<double>(), tol::exact_zero);
