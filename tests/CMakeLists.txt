@@ -4,6 +4,12 @@ include(GoogleTest)
 # Where tests find ../shared (the boot mesh, the seed paper). Tests fail, not skip, without it.
 set(SOLEPATH_SHARED_DEFAULT ${PROJECT_SOURCE_DIR}/../shared)
 
+# Scratch files of the tests (std::filesystem::temp_directory_path) go under the build tree, so
+# two build trees running their suites at once (a sanitizer tree beside the Release one) do not
+# share, and wipe, each other's folders.
+set(SOLEPATH_TEST_TMP ${CMAKE_BINARY_DIR}/test-tmp)
+file(MAKE_DIRECTORY ${SOLEPATH_TEST_TMP})
+
 function(solepath_test_suite name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   if(NOT sources)
@@ -18,7 +24,7 @@ function(solepath_test_suite name)
     SOLEPATH_BINARY="$<TARGET_FILE:solepath>"
     SOLEPATH_SHARED_DEFAULT="${SOLEPATH_SHARED_DEFAULT}")
   gtest_discover_tests(${name}_tests DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "SOLEPATH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    PROPERTIES ENVIRONMENT "SOLEPATH_SOURCE_DIR=${PROJECT_SOURCE_DIR};TMPDIR=${SOLEPATH_TEST_TMP}")
 endfunction()
 
 solepath_test_suite(kinematics solepath::kinematics)

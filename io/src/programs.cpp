@@ -394,8 +394,10 @@ std::vector<std::string> header_lines(const ProgramPlan& plan, const kinematics:
   std::vector<std::string> lines;
   lines.push_back("solepath " + given(context.version) + ": glue bead along the sole rim, " +
                   std::string(language));
-  for (const std::string& warning : plan.warnings) {
-    lines.push_back("WARNING (export.force): " + ascii_text(warning));
+  for (const auto* warnings : {&context.warnings, &plan.warnings}) {
+    for (const std::string& warning : *warnings) {
+      lines.push_back("WARNING (export.force): " + ascii_text(warning));
+    }
   }
   for (const std::string& line : banner) lines.push_back(line);
   lines.push_back("input: " + given(context.input_name));

@@ -185,16 +185,22 @@ void bind_job(Binder& b, JobConfig& c) {
     b.field("gun_off_lead_ms", c.export_options.gun_off_lead_ms);
     b.field("blend_mm", c.export_options.blend_mm);
     b.field("force", c.export_options.force);
+    b.field("joint_margin_deg", c.safety.joint_margin_deg);
+    b.field("wrist_margin_deg", c.safety.wrist_margin_deg);
   });
   b.field("robot", c.robot);
   b.section("cell", [&] {
     b.mode_or_list("part_pose", c.cell.part_pose_mode, c.cell.part_pose);
     b.field("table_z_mm", c.cell.placement.table_z_mm);
     b.field("azimuth_range_deg", c.cell.placement.azimuth_range_deg);
+    b.field("workspace_mm", c.cell.workspace_mm);
   });
   b.section("tool", [&] {
     b.field("tcp", c.tool.tcp);
     b.field("standoff_mm", c.tool.standoff_mm);
+    b.field("body_radius_mm", c.tool.body_radius_mm);
+    b.field("body_length_mm", c.tool.body_length_mm);
+    b.field("nozzle_length_mm", c.tool.nozzle_length_mm);
   });
 }
 
@@ -414,6 +420,44 @@ void validate_section(const char* section, const Options& options) {
   }
 }
 
+/// The safety options live under three sections; each validate() message names its field, which
+/// maps back to the key the user wrote.
+void gather_safety(JobConfig& config, const std::string& origin) {
+  io::SafetyOptions& safety = config.safety;
+  safety.max_step_deg = config.ik.max_step_deg;
+  safety.body_radius_mm = config.tool.body_radius_mm;
+  safety.body_length_mm = config.tool.body_length_mm;
+  safety.nozzle_length_mm = config.tool.nozzle_length_mm;
+  const std::vector<double>& box = config.cell.workspace_mm;
+  safety.workspace_base_mm.reset();
+  if (!box.empty()) {
+    if (box.size() != 6) {
+      throw ConfigError(origin + ": key 'cell.workspace_mm' must be [xmin, ymin, zmin, xmax, " +
+                        "ymax, zmax], not a list of " + std::to_string(box.size()));
+    }
+    safety.workspace_base_mm = Eigen::AlignedBox3d(Eigen::Vector3d(box[0], box[1], box[2]),
+                                                   Eigen::Vector3d(box[3], box[4], box[5]));
+  }
+  try {
+    safety.validate();
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    const std::pair<const char*, const char*> keys[] = {
+        {"joint_margin_deg", "export."}, {"wrist_margin_deg", "export."},
+        {"max_step_deg", "ik."},         {"body_", "tool."},
+        {"nozzle_", "tool."}};
+    std::string section = "export.";
+    for (const auto& [field, prefix] : keys) {
+      if (message.rfind(field, 0) == 0) section = prefix;
+    }
+    const std::string workspace = "workspace_base_mm";
+    if (message.rfind(workspace, 0) == 0) {
+      throw ConfigError("cell.workspace_mm" + message.substr(workspace.size()));
+    }
+    throw ConfigError(section + message);
+  }
+}
+
 }  // namespace
 
 Eigen::Isometry3d pose_from_xyzabc(const std::vector<double>& pose, const std::string& key) {
@@ -484,6 +528,7 @@ JobConfig load_job(const std::optional<std::string>& job_file,
   validate_section("trajectory", config.trajectory);
   validate_section("simulate", config.simulate);
   validate_section("export", config.export_options);
+  gather_safety(config, origin);
   if (config.cell.part_pose.empty() && config.cell.part_pose_mode != "auto") {
     throw ConfigError(origin + ": key 'cell.part_pose' must be auto or [x, y, z, A, B, C]");
   }

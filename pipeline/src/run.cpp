@@ -584,6 +584,7 @@ int run_chain(const ChainRequest& request) {
           io::write_file_atomic(dir / "tracking.csv", csv.text());
         });
 
+    io::SafetyReport safety;
     runner.run(
         "export",
         [&] {
@@ -595,6 +596,15 @@ int run_chain(const ChainRequest& request) {
           const std::string name = config.export_options.name.empty()
                                        ? io::program_identifier(fs::path(request.mesh).stem().string())
                                        : config.export_options.name;
+          // The last line before a program exists (docs/safety.md): the rows as the controller
+          // will run them, and the gun's body against the sole mesh.
+          safety = io::require_safe_program(trajectory, robot, cell, imported.caster.get(),
+                                            frame.T_mesh_sole, config.safety,
+                                            config.export_options.force);
+          constexpr std::size_t kListed = 10;
+          for (std::size_t k = 0; k < std::min(safety.problems.size(), kListed); ++k) {
+            context.warnings.push_back(safety.problems[k]);
+          }
           auto sets = io::make_programs(trajectory, robot, cell, config.export_options, name, context);
           // All texts exist before the first file is written; a write failure removes them all.
           try {
@@ -621,7 +631,15 @@ int run_chain(const ChainRequest& request) {
             programs.push_back({{"format", set.format}, {"files", files}});
           }
           report["programs"] = programs;
-          stage["summary"] = {{"programs", programs}};
+          report["safety"] = {{"safe", safety.safe()},
+                              {"problems", safety.problems},
+                              {"min_joint_margin_deg", safety.min_joint_margin_deg},
+                              {"max_joint_step_deg", safety.max_joint_step_deg},
+                              {"max_line_step_deg", safety.max_line_step_deg},
+                              {"min_wrist_deg", safety.min_wrist_deg},
+                              {"poses_checked", safety.poses_checked},
+                              {"body_rays", safety.body_rays}};
+          stage["summary"] = {{"programs", programs}, {"safety", report["safety"]}};
         });
 
     report["timings_ms"]["total"] =

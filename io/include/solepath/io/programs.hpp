@@ -50,6 +50,9 @@ struct ProgramContext {
   std::string input_name;     ///< the mesh file's name (no directory)
   std::string input_sha256;   ///< of the mesh file's bytes
   std::string config_hash;    ///< of the effective config
+  /// Safety problems (check_program_safety) of a program written anyway with export.force; each
+  /// becomes a WARNING line in every header.
+  std::vector<std::string> warnings;
 };
 
 /// The program texts for every requested format (options.formats, or default_formats(robot)).

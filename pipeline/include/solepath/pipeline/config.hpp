@@ -28,11 +28,19 @@ struct CellConfig {
   std::vector<double> part_pose;
   /// Where part_pose: auto searches (cell.table_z_mm, cell.azimuth_range_deg).
   kinematics::PlacementOptions placement;
+  /// The box every TCP position must stay in, base frame, [xmin, ymin, zmin, xmax, ymax, zmax]
+  /// in mm; empty = no workspace limit. Checked before export (docs/safety.md).
+  std::vector<double> workspace_mm;
 };
 
 struct ToolConfig {
   std::vector<double> tcp{0, 0, 0, 0, 0, 0};  ///< flange -> TCP as [x, y, z, A, B, C]
   double standoff_mm = 0;                     ///< TCP this far out along the surface normal
+  /// The gun's body, a cylinder on the tool axis behind a nozzle, checked against the sole mesh
+  /// before export (docs/safety.md); radius 0 = not checked. A 30 mm gun behind a 10 mm nozzle.
+  double body_radius_mm = 15;
+  double body_length_mm = 150;
+  double nozzle_length_mm = 10;
 };
 
 struct JobConfig {
@@ -45,6 +53,9 @@ struct JobConfig {
   kinematics::TrajectoryOptions trajectory;
   kinematics::SimulateOptions simulate;
   io::ExportOptions export_options;  ///< config key "export"
+  /// The checks before export, gathered from tool.body_*, cell.workspace_mm,
+  /// export.joint_margin_deg, export.wrist_margin_deg and ik.max_step_deg by load_job.
+  io::SafetyOptions safety;
   std::string robot = "paper2014";   ///< preset name or path to a robot YAML file
   CellConfig cell;
   ToolConfig tool;
