@@ -16,6 +16,16 @@
 
 namespace solepath::test {
 
+/// A shell prefix that caps a command's address space at 4 GB, so a runaway allocation fails
+/// instead of filling the machine. AddressSanitizer reserves terabytes of address space for its
+/// shadow memory, so a sanitizer build cannot start under such a limit: there the prefix is empty
+/// (and ASan's allocator reports an absurd allocation itself).
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr const char* kMemoryLimit = "";
+#else
+inline constexpr const char* kMemoryLimit = "ulimit -v 4000000; ";
+#endif
+
 namespace tol {
 inline constexpr double fk_ik_mm = 1e-6;         ///< FK(IK(T)) position round trip
 inline constexpr double fk_ik_rad = 1e-9;        ///< FK(IK(T)) rotation round trip

@@ -103,7 +103,11 @@ struct ArmGeometry {
   bool wrist_behind_lower_arm = false;  ///< wrist centre behind the line through axes 2 and 3
   bool axis5_negative = false;          ///< robot joint 5 in [-180, 0) deg after wrapping
 };
+/// From the arm's geometry (OPW robots) or from its configuration (UR arms, which have no OPW
+/// lengths).
 ArmGeometry arm_geometry(const kinematics::Robot& robot, const kinematics::Joints& q);
+/// The same facts from a configuration index (kinematics::configuration_index) and the joints.
+ArmGeometry arm_geometry_of_configuration(int index, const kinematics::Joints& q);
 
 struct KukaStatusTurn {
   int status = 0;   ///< S

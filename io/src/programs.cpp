@@ -432,9 +432,26 @@ double wrap_half_open(double angle) {
 
 }  // namespace
 
+ArmGeometry arm_geometry_of_configuration(int index, const kinematics::Joints& q) {
+  // index = 4 shoulder + 2 elbow + wrist (kinematics::configuration_index). Behind the lower arm
+  // is elbow down in front of axis 1 and elbow up behind it: the configuration's words mirror
+  // with the shoulder, the vendors' bits do not.
+  ArmGeometry g;
+  const bool back = (index & 4) != 0, down = (index & 2) != 0;
+  g.wrist_behind_axis1 = back;
+  g.wrist_behind_lower_arm = down != back;
+  g.axis5_negative = wrap_half_open(q[4]) < 0;
+  return g;
+}
+
 ArmGeometry arm_geometry(const kinematics::Robot& robot, const kinematics::Joints& q) {
+  if (robot.kinematic_class == kinematics::KinematicClass::ur) {
+    // No spherical wrist and no OPW lengths: the same facts from UR's own configuration test.
+    return arm_geometry_of_configuration(kinematics::configuration_index(robot, q), q);
+  }
   ArmGeometry g;
   const kinematics::Joints m = kinematics::to_model_joints(robot, q);
+  g.axis5_negative = wrap_half_open(q[4]) < 0;
   // Wrist centre behind axis 1: KUKA's definition (System Software 8 operating and programming
   // instructions, "Status"): the wrist root point's x in the A1 coordinate system (the base frame
   // turned with axis 1) is negative. The arm's forward direction in the base is (cos, sin) of the
@@ -451,7 +468,6 @@ ArmGeometry arm_geometry(const kinematics::Robot& robot, const kinematics::Joint
   // 12/2019, 3.9 "STAT": bit 1 = 0 for A3 < 0 on robots whose axes 3 and 4 intersect).
   const double gamma = m[2] + std::atan2(robot.opw.a2, robot.opw.c3);
   g.wrist_behind_lower_arm = std::sin(gamma) < 0;
-  g.axis5_negative = wrap_half_open(q[4]) < 0;
   return g;
 }
 

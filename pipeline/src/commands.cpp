@@ -195,9 +195,14 @@ int list_robots() {
       const kinematics::Robot r = io::load_robot(name);
       std::cout << name << (r.vendor.empty() ? "" : " (" + r.vendor + ")")
                 << (r.verified ? "" : " [unverified]") << "\n";
-      std::cout << "  opw mm: a1=" << r.opw.a1 << " a2=" << r.opw.a2 << " b=" << r.opw.b
-                << " c1=" << r.opw.c1 << " c2=" << r.opw.c2 << " c3=" << r.opw.c3
-                << " c4=" << r.opw.c4 << "\n";
+      if (r.kinematic_class == kinematics::KinematicClass::ur) {
+        std::cout << "  ur dh mm: d1=" << r.ur.d1 << " a2=" << r.ur.a2 << " a3=" << r.ur.a3
+                  << " d4=" << r.ur.d4 << " d5=" << r.ur.d5 << " d6=" << r.ur.d6 << "\n";
+      } else {
+        std::cout << "  opw mm: a1=" << r.opw.a1 << " a2=" << r.opw.a2 << " b=" << r.opw.b
+                  << " c1=" << r.opw.c1 << " c2=" << r.opw.c2 << " c3=" << r.opw.c3
+                  << " c4=" << r.opw.c4 << "\n";
+      }
       std::cout << "  joint  offset_deg sign  lower_deg  upper_deg  speed_deg_s\n";
       for (int j = 0; j < 6; ++j) {
         char text[128];

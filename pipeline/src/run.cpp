@@ -414,19 +414,21 @@ int run_chain(const ChainRequest& request) {
         });
 
     // The robot and the cell are known before ik; they go into the report with it.
+    // DESIGN.md: "opw" only for OPW robots; a UR arm gives its DH lengths as "ur" instead.
     report["robot"] = {{"name", robot.name},
                        {"vendor", robot.vendor},
                        {"verified", robot.verified},
-                       {"opw",
-                        {{"a1", robot.opw.a1},
-                         {"a2", robot.opw.a2},
-                         {"b", robot.opw.b},
-                         {"c1", robot.opw.c1},
-                         {"c2", robot.opw.c2},
-                         {"c3", robot.opw.c3},
-                         {"c4", robot.opw.c4}}},
+                       {"class", kinematics::to_string(robot.kinematic_class)},
                        {"offsets_deg", joints_deg(robot.offsets)},
                        {"signs", robot.signs}};
+    if (robot.kinematic_class == kinematics::KinematicClass::ur) {
+      report["robot"]["ur"] = {{"d1", robot.ur.d1}, {"a2", robot.ur.a2}, {"a3", robot.ur.a3},
+                               {"d4", robot.ur.d4}, {"d5", robot.ur.d5}, {"d6", robot.ur.d6}};
+    } else {
+      report["robot"]["opw"] = {{"a1", robot.opw.a1}, {"a2", robot.opw.a2}, {"b", robot.opw.b},
+                                {"c1", robot.opw.c1}, {"c2", robot.opw.c2}, {"c3", robot.opw.c3},
+                                {"c4", robot.opw.c4}};
+    }
 
     const kinematics::JointPath joints = runner.run(
         "ik",

@@ -79,7 +79,8 @@ TEST_F(BadInput, TriangleCountLargerThanTheFileIsNotAllocated) {
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_NE(r.err.find("200000000 triangles"), std::string::npos) << r.err;
   // The same under a hard address-space limit (a subshell, so the limit stays there).
-  const std::string limited = "(ulimit -v 4000000; '" + std::string(SOLEPATH_BINARY) + "' run '" +
+  const std::string limited = "(" + std::string(test::kMemoryLimit) + "'" +
+                              std::string(SOLEPATH_BINARY) + "' run '" +
                               (dir / "huge_count.stl").string() + "' -o '" + out.string() +
                               "' 2>/dev/null; exit $?)";
   const int status = std::system(limited.c_str());

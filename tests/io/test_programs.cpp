@@ -10,6 +10,7 @@
 #include <clocale>
 #include <locale>
 #include <numbers>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -192,6 +193,30 @@ TEST(NumberFormat, AsciiOnlyInComments) {
 // centre is in front of axis 1 (basic area, bit 0 = 0); A3 = 90 deg is above phi = -psi3 =
 // -atan2(-35, 365) = 5.48 deg (bit 1 = 1); A5 = 0 is not negative (bit 2 = 0): S = 'B010' = 2.
 // Only A2 is negative: T = 'B000010' = 2.
+// UR arms get the vendors' configuration bits from their configuration index; on OPW arms, where
+// both exist, that rule must agree with the geometry at every pose away from the boundaries.
+TEST(ArmGeometry, ConfigurationIndexRuleAgreesWithTheGeometryOnOpwArms) {
+  std::mt19937 rng(10);
+  std::uniform_real_distribution<double> angle(-170 * kDeg, 170 * kDeg);
+  int compared = 0;
+  for (const kinematics::Robot& robot : {kr6(), irb2400(), r2000ib()}) {
+    for (int sample = 0; sample < 20000; ++sample) {
+      kinematics::Joints q;
+      for (double& v : q) v = angle(rng);
+      const kinematics::SingularityDistance d = kinematics::singularity_distance(robot, q);
+      if (d.wrist < 1 * kDeg || d.elbow < 1 * kDeg) continue;  // a boundary: either answer
+      const detail::ArmGeometry by_geometry = detail::arm_geometry(robot, q);
+      const detail::ArmGeometry by_index =
+          detail::arm_geometry_of_configuration(kinematics::configuration_index(robot, q), q);
+      ASSERT_EQ(by_index.wrist_behind_axis1, by_geometry.wrist_behind_axis1) << robot.name;
+      ASSERT_EQ(by_index.wrist_behind_lower_arm, by_geometry.wrist_behind_lower_arm) << robot.name;
+      ASSERT_EQ(by_index.axis5_negative, by_geometry.axis5_negative);
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 40000);
+}
+
 TEST(KukaStatusTurn, HomePose) {
   const detail::KukaStatusTurn st = detail::kuka_status_turn(kr6(), joints_deg({0, -90, 90, 0, 0, 0}));
   EXPECT_EQ(st.status, 2);

@@ -22,14 +22,6 @@ namespace fs = std::filesystem;
 
 // ---- running ----------------------------------------------------------------------------------
 
-// AddressSanitizer reserves terabytes of address space for its shadow memory, so the
-// address-space limit below cannot apply to a sanitizer build.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr const char* kMemoryLimit = "";
-#else
-constexpr const char* kMemoryLimit = "ulimit -v 4000000; ";  // 4 GB: a runaway allocation fails
-#endif
-
 /// run_cli with hard limits: `timeout` stops a run that hangs (exit 124) and the address-space
 /// limit one that allocates without bound, so a regression shows as a failure, not as a stuck
 /// test suite or a machine out of memory.
