@@ -115,7 +115,8 @@ int main(int argc, char** argv) {
   auto* ik_cmd = app.add_subcommand("ik", "all IK solutions for TCP poses (CSV in, CSV out)");
   ik_cmd->add_option("--robot", ik.robot, "robot preset name or YAML file")->required();
   ik_cmd->add_option("--poses", ik.poses,
-                     "CSV with header x_mm,y_mm,z_mm,a_deg,b_deg,c_deg (base frame; default stdin)");
+                     "CSV with header x_mm,y_mm,z_mm,qw,qx,qy,qz: flange poses in the base frame, "
+                     "TCP poses with --tool (default stdin)");
   ik_cmd->add_option("--tool", ik.tool, "flange -> TCP as x y z A B C (mm, deg)")->expected(6);
 
   app.add_subcommand("robots", "list the robot presets with their parameters and limits");

@@ -160,9 +160,11 @@ TEST_F(Interrupt, SigintWhileTheMeshIsRead) {
   const fs::path out = dir_ / "out";
   const LargeSole& files = sole();
   const auto start = Clock::now();
-  // import of 50 MB takes about 2 s here; 0.3 s in, it is reading.
-  const Outcome o = interrupt_run(files, out, SIGINT, [&](const fs::path&) {
-    return Clock::now() - start > std::chrono::milliseconds(300);
+  // import of 50 MB takes about 2 s here; 0.3 s in, it is reading. The output folder is made
+  // after the handlers are installed and before the import, so its existence says the run has
+  // started (a sanitizer build takes longer than 0.3 s to reach main).
+  const Outcome o = interrupt_run(files, out, SIGINT, [&](const fs::path& where) {
+    return fs::exists(where) && Clock::now() - start > std::chrono::milliseconds(300);
   });
   expect_clean(o, out, SIGINT);
   EXPECT_EQ(o.code, 130);

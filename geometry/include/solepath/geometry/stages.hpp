@@ -90,7 +90,9 @@ RimPath resample(const Rim& rim, const RayCaster& caster, const SoleFrame& frame
 
 struct FramesOptions {
   std::string method = "surface";  ///< "surface" or "paper"
-  std::string spin = "optimal";    ///< "tangent", "fixed" or "optimal" (not implemented yet)
+  /// "tangent" (x along the path), "fixed" (x toward the sole's +x) or "optimal" (the spin about
+  /// the tool axis left free: ik picks it per point, ToolPath::spin_free)
+  std::string spin = "optimal";
   double lead_deg = 0;             ///< tilt forward along the travel
   double tilt_deg = 0;             ///< tilt toward the left of the travel seen from above
   double standoff_mm = 0;          ///< TCP this far out along the normal (config: tool.standoff_mm)
