@@ -32,6 +32,11 @@ add_subdirectory(pipeline)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+# libFuzzer targets (clang only; tests/fuzz/run.sh builds and runs them). Not part of `./solepath test`.
+option(SOLEPATH_FUZZ "Build the libFuzzer targets in tests/fuzz/ (clang only)" OFF)
+if(SOLEPATH_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 # Benchmarks (bench/README.md) are not part of `./solepath test`.
 option(SOLEPATH_BUILD_BENCH "Build the Google Benchmark targets in bench/" OFF)
 if(SOLEPATH_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)

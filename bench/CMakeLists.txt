@@ -17,3 +17,7 @@ add_executable(bench_import bench_import.cpp)
 target_include_directories(bench_import PRIVATE ${PROJECT_SOURCE_DIR}/io/src)
 target_link_libraries(bench_import PRIVATE solepath::io solepath::geometry assimp::assimp
   benchmark::benchmark solepath_warnings)
+
+# The baseline of bench/run_scaling.sh: one assimp load with aiProcess_JoinIdenticalVertices.
+add_executable(assimp_load assimp_load.cpp)
+target_link_libraries(assimp_load PRIVATE assimp::assimp solepath_warnings)

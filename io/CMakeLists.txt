@@ -3,6 +3,7 @@
 find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)  # zip_check.cpp: 3MF archives are checked before assimp opens them
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 
 # Robot presets are compiled in from kinematics/robots/*.yaml (the one source of truth), so the
@@ -20,7 +21,7 @@ add_library(solepath_io STATIC ${IO_SOURCES} ${ROBOT_PRESETS_CPP})
 add_library(solepath::io ALIAS solepath_io)
 target_include_directories(solepath_io PUBLIC include)
 target_link_libraries(solepath_io PUBLIC solepath::geometry solepath::kinematics
-  PRIVATE assimp::assimp yaml-cpp nlohmann_json::nlohmann_json solepath_warnings)
+  PRIVATE assimp::assimp yaml-cpp nlohmann_json::nlohmann_json ZLIB::ZLIB solepath_warnings)
 target_compile_definitions(solepath_io PRIVATE SOLEPATH_VERSION="${PROJECT_VERSION}")
 
 # Scans: a separate shared library, loaded at run time (see scan/CMakeLists.txt). The path the

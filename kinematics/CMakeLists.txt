@@ -1,6 +1,8 @@
-# Robot models, FK/IK, rotations, timing, tracking simulation. Eigen only.
+# Robot models, FK/IK, rotations, timing, tracking simulation. Eigen, and TBB for the
+# placement search's parallel loops (placement.cpp).
+find_package(TBB REQUIRED)
 file(GLOB KINEMATICS_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(solepath_kinematics STATIC ${KINEMATICS_SOURCES})
 add_library(solepath::kinematics ALIAS solepath_kinematics)
 target_include_directories(solepath_kinematics PUBLIC include)
-target_link_libraries(solepath_kinematics PUBLIC Eigen3::Eigen PRIVATE solepath_warnings)
+target_link_libraries(solepath_kinematics PUBLIC Eigen3::Eigen PRIVATE TBB::tbb solepath_warnings)

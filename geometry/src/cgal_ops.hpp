@@ -13,9 +13,11 @@ struct SectionResult {
   int open_pieces = 0;            ///< polylines that did not close
 };
 
-/// Sections of `mesh` (already in the sole frame) by the planes z = heights[i]; the AABB tree is
-/// built once and reused for every plane.
-std::vector<SectionResult> section_mesh(const TriMesh& mesh, const std::vector<double>& heights);
+/// Sections of `mesh` by the planes z = heights[i] of the sole frame (T_sole_mesh takes the
+/// mesh's points there; the loops are in the sole frame). Each plane is cut with CGAL's
+/// Polygon_mesh_slicer over the faces that touch it only, so its AABB tree stays small.
+std::vector<SectionResult> section_mesh(const TriMesh& mesh, const Eigen::Isometry3d& T_sole_mesh,
+                                        const std::vector<double>& heights);
 
 /// The interior offset of a simple counter-clockwise polygon by `distance` (> 0), by the straight
 /// skeleton. Returns every resulting loop, counter-clockwise; empty when the inset swallows it.

@@ -5,9 +5,37 @@
 #include "solepath/geometry/ray_caster.hpp"
 #include "solepath/geometry/types.hpp"
 
+#include <mutex>
 #include <optional>
+#include <vector>
 
 namespace solepath::geometry::detail {
+
+/// The faces around every vertex of a mesh (compressed rows), so a normal can be averaged over the
+/// surface connected to a ray's hit face. The table is built on the first mean_normal call
+/// (O(#F) time and memory; thread-safe), so a smooth mesh whose normals all come from the fit
+/// never pays for it.
+class SurfacePatches {
+ public:
+  explicit SurfacePatches(const TriMesh& mesh) : mesh_(&mesh) {}
+
+  /// Area-weighted mean normal (unit, mesh frame, toward `up`) of the bonding-surface patch around
+  /// `point` on `face`: the faces reached from `face` across manifold edges that lie within
+  /// `radius` of `point` and face the tool (n . up > 0 after orienting each face from its
+  /// neighbour, so the file's winding does not matter). A side wall, an undercut and an upper the
+  /// ball reaches over an edge face away from the tool or are not connected within the ball, so
+  /// they do not count; a tread's drafted lug walls do. `up`: unit, the sole's +z in the mesh frame.
+  Eigen::Vector3d mean_normal(int face, const Eigen::Vector3d& point, const Eigen::Vector3d& up,
+                              double radius) const;
+
+ private:
+  void build() const;
+
+  const TriMesh* mesh_;
+  mutable std::once_flag built_;
+  mutable std::vector<int> first_;  ///< #V + 1 offsets into faces_
+  mutable std::vector<int> faces_;  ///< the faces of vertex v: faces_[first_[v] .. first_[v + 1])
+};
 
 struct SurfacePoint {
   Eigen::Vector3d point;   ///< mesh frame
@@ -16,12 +44,11 @@ struct SurfacePoint {
 };
 
 /// Casts down along -z of the sole from above the mesh at sole-frame (x, y); on a miss, retries
-/// at four points 0.05 mm around. The normal comes from the hits of rays on two rings of radius
-/// normal_radius/2 and normal_radius around the point: the gradient of a least-squares quadric
-/// through them where the surface is smooth, else the mean of their face normals (see the .cpp);
-/// normal_radius 0 gives the face normal.
-std::optional<SurfacePoint> drape_point(const RayCaster& caster, const SoleFrame& frame,
-                                        const Eigen::Vector2d& xy_sole, double start_z_sole,
-                                        double normal_radius);
+/// at four points 0.05 mm around. The normal over normal_radius: the gradient of a least-squares
+/// cubic through the hits of rays on two rings (radius r/2 and r) where the surface is that
+/// smooth, else the patch mean of `patches` (see the .cpp); normal_radius 0 gives the face normal.
+std::optional<SurfacePoint> drape_point(const RayCaster& caster, const SurfacePatches& patches,
+                                        const SoleFrame& frame, const Eigen::Vector2d& xy_sole,
+                                        double start_z_sole, double normal_radius);
 
 }  // namespace solepath::geometry::detail

@@ -1,3 +1,4 @@
+#include "boundary_loop.hpp"
 #include "cgal_ops.hpp"
 #include "drape.hpp"
 #include "polyline_ops.hpp"
@@ -22,15 +23,6 @@ void require_range(double value, double lo, double hi, const char* name, bool lo
   }
 }
 
-TriMesh to_sole_frame(const TriMesh& mesh, const SoleFrame& frame) {
-  const Eigen::Isometry3d T_sole_mesh = frame.T_mesh_sole.inverse();
-  TriMesh out;
-  out.triangles = mesh.triangles;
-  out.vertices.reserve(mesh.vertices.size());
-  for (const auto& v : mesh.vertices) out.vertices.push_back(T_sole_mesh * v);
-  return out;
-}
-
 std::string describe_sections(const std::vector<double>& heights,
                               const std::vector<detail::SectionResult>& sections) {
   int loops = 0, open = 0;
@@ -41,36 +33,27 @@ std::string describe_sections(const std::vector<double>& heights,
   std::ostringstream text;
   text << sections.size() << " sections from z = " << heights.front() << " to " << heights.back()
        << " mm found " << loops << " closed loops and " << open << " open pieces";
+  // The longest closed loop and its plane, so a user can tell a cavity or a lug from the outline.
+  double longest = 0, longest_z = 0;
+  for (std::size_t k = 0; k < sections.size(); ++k) {
+    for (const auto& loop : sections[k].loops) {
+      double length = 0;
+      for (std::size_t i = 0, n = loop.points.size(); i < n; ++i) {
+        length += (loop.points[(i + 1) % n] - loop.points[i]).norm();
+      }
+      if (length > longest) {
+        longest = length;
+        longest_z = heights[k];
+      }
+    }
+  }
+  if (loops > 0) text << " (the longest " << longest << " mm long, at z = " << longest_z << " mm)";
   return text.str();
 }
 
-}  // namespace
-
-void ExtractRimOptions::validate() const {
-  if (method != "outline" && method != "section" && method != "boundary") {
-    throw std::invalid_argument("method = '" + method + "': must be outline, section or boundary");
-  }
-  require_range(inset_mm, 0, 1000, "inset_mm");
-  require_range(outline_depth_mm, 0, 1000, "outline_depth_mm");
-  require_range(section_step_mm, 0.01, 1000, "section_step_mm", false);
-  require_range(section_depth_mm, 0, 1000, "section_depth_mm");
-  require_range(outline_tolerance_mm, 0, 1, "outline_tolerance_mm", false);
-  require_range(drape_spacing_mm, 0.001, 100, "drape_spacing_mm", false);
-  require_range(normal_radius_mm, 0, 50, "normal_radius_mm", false);
-}
-
-Rim extract_rim(const RayCaster& caster, const SoleFrame& frame, const ExtractRimOptions& options) {
-  options.validate();
-  if (options.method == "boundary") {
-    throw std::runtime_error(
-        "method 'boundary' (the mesh's own boundary loop, for open patches) is not implemented "
-        "yet; use outline or section");
-  }
-  const TriMesh mesh_sole = to_sole_frame(caster.mesh(), frame);
-  const Eigen::AlignedBox3d box = bounding_box(mesh_sole);
-  const double z_min = box.min().z(), z_top = box.max().z();
-  if (!(z_top - z_min > 0)) throw std::runtime_error("the mesh is flat along the sole's z");
-
+/// outline and section: the outline from plane sections of the mesh (see the header).
+void outline_from_sections(const TriMesh& mesh, const Eigen::Isometry3d& T_sole_mesh, double z_min,
+                           double z_top, const ExtractRimOptions& options, Rim& result) {
   // Planes below the top (the bonding surface's highest point), never on the bottom face.
   std::vector<double> heights;
   const double floor = z_min + 1e-6 * (z_top - z_min);
@@ -84,13 +67,10 @@ Rim extract_rim(const RayCaster& caster, const SoleFrame& frame, const ExtractRi
     }
     if (heights.empty()) heights.push_back((z_top + z_min) / 2);
   }
-  const auto sections = detail::section_mesh(mesh_sole, heights);
+  const auto sections = detail::section_mesh(mesh, T_sole_mesh, heights);
 
-  Rim result;
-  result.method = options.method;
   std::vector<Polyline2> loops;
   int open_pieces = 0;
-  result.top_z = z_top;
   for (std::size_t k = 0; k < sections.size(); ++k) {
     const auto& section = sections[k];
     open_pieces += section.open_pieces;
@@ -136,6 +116,77 @@ Rim extract_rim(const RayCaster& caster, const SoleFrame& frame, const ExtractRi
   }
   result.outline = *largest;
   result.section_z = heights.front();
+}
+
+/// boundary: the longest closed boundary loop of the (welded) mesh, seen along the sole's z.
+void outline_from_boundary(const TriMesh& mesh, const Eigen::Isometry3d& T_sole_mesh, Rim& result) {
+  const detail::BoundaryLoops found = detail::boundary_loops(mesh);
+  if (found.loops.empty()) {
+    std::ostringstream message;
+    message << "method 'boundary' found no boundary loop: ";
+    if (found.boundary_edges == 0) {
+      message << "every edge of the " << mesh.triangles.size()
+              << " faces is shared by two (a closed mesh); the method is for open patches, use "
+                 "method 'outline'";
+    } else {
+      message << "its " << found.boundary_edges << " boundary edges form " << found.open_chains
+              << " chains that do not close (a torn mesh)";
+    }
+    throw std::runtime_error(message.str());
+  }
+  std::vector<double> lengths;
+  for (const auto& loop : found.loops) lengths.push_back(detail::closed_length(loop));
+  const std::size_t longest = std::max_element(lengths.begin(), lengths.end()) - lengths.begin();
+  if (found.loops.size() > 1) {
+    std::ostringstream warning;
+    warning << "the mesh has " << found.loops.size() << " boundary loops; kept the longest ("
+            << lengths[longest] << " mm)";
+    result.warnings.push_back(warning.str());
+  }
+  double z_sum = 0;
+  for (const auto& p_mesh : found.loops[longest]) {
+    const Eigen::Vector3d p = T_sole_mesh * p_mesh;
+    result.outline.points.emplace_back(p.x(), p.y());
+    z_sum += p.z();
+  }
+  result.section_z = z_sum / found.loops[longest].size();  // the loop's mean height
+}
+
+}  // namespace
+
+void ExtractRimOptions::validate() const {
+  if (method != "outline" && method != "section" && method != "boundary") {
+    throw std::invalid_argument("method = '" + method + "': must be outline, section or boundary");
+  }
+  require_range(inset_mm, 0, 1000, "inset_mm");
+  require_range(outline_depth_mm, 0, 1000, "outline_depth_mm");
+  require_range(section_step_mm, 0.01, 1000, "section_step_mm", false);
+  require_range(section_depth_mm, 0, 1000, "section_depth_mm");
+  require_range(outline_tolerance_mm, 0, 1, "outline_tolerance_mm", false);
+  require_range(drape_spacing_mm, 0.001, 100, "drape_spacing_mm", false);
+  require_range(normal_radius_mm, 0, 50, "normal_radius_mm", false);
+}
+
+Rim extract_rim(const RayCaster& caster, const SoleFrame& frame, const ExtractRimOptions& options) {
+  options.validate();
+  // The mesh stays in its own frame (no copy); the sections take it to the sole frame.
+  const Eigen::Isometry3d T_sole_mesh = frame.T_mesh_sole.inverse();
+  double z_min = INFINITY, z_top = -INFINITY;
+  for (const auto& v : caster.mesh().vertices) {
+    const double z = (T_sole_mesh * v).z();
+    z_min = std::min(z_min, z);
+    z_top = std::max(z_top, z);
+  }
+  if (!(z_top - z_min > 0)) throw std::runtime_error("the mesh is flat along the sole's z");
+
+  Rim result;
+  result.method = options.method;
+  result.top_z = z_top;
+  if (options.method == "boundary") {
+    outline_from_boundary(caster.mesh(), T_sole_mesh, result);
+  } else {
+    outline_from_sections(caster.mesh(), T_sole_mesh, z_min, z_top, options, result);
+  }
   result.outline.points = detail::simplify_closed(
       detail::drop_duplicates_closed(result.outline.points, 1e-6), options.outline_tolerance_mm / 2);
   if (detail::signed_area(result.outline.points) < 0) {
@@ -181,11 +232,12 @@ Rim extract_rim(const RayCaster& caster, const SoleFrame& frame, const ExtractRi
   const std::vector<Eigen::Vector2d> dense =
       detail::densify_closed(result.inset.points, options.drape_spacing_mm);
   const double start_z = z_top + 1.0;
+  const detail::SurfacePatches patches(caster.mesh());
   int flipped = 0;
   result.rim.points.reserve(dense.size());
   result.rim.normals.reserve(dense.size());
   for (const auto& p : dense) {
-    const auto hit = detail::drape_point(caster, frame, p, start_z, options.normal_radius_mm);
+    const auto hit = detail::drape_point(caster, patches, frame, p, start_z, options.normal_radius_mm);
     if (!hit) {
       std::ostringstream message;
       message << "the ray at inset point (" << p.x() << ", " << p.y()

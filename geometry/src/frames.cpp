@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 namespace solepath::geometry {
 
@@ -28,6 +29,12 @@ void FramesOptions::validate() const {
   if (method == "paper" && (lead_deg != 0 || tilt_deg != 0)) {
     throw std::invalid_argument("lead_deg and tilt_deg apply to method 'surface' only");
   }
+  if (!std::isfinite(smooth_mm) || smooth_mm < 0 || smooth_mm > 1000) {
+    throw std::invalid_argument("smooth_mm = " + std::to_string(smooth_mm) + ": must be 0..1000");
+  }
+  if (method == "paper" && smooth_mm != 0) {
+    throw std::invalid_argument("smooth_mm applies to method 'surface' only");
+  }
 }
 
 namespace {
@@ -47,6 +54,28 @@ Eigen::Matrix3d frame_from_xz(const Eigen::Vector3d& x, const Eigen::Vector3d& z
   return R;
 }
 
+/// The path's normals averaged along it with Gaussian weights of standard deviation `sigma` (mm
+/// of arc length, cyclic round the closed rim), over +-3 sigma: on a tread or over a step the
+/// surface's normal turns faster than a robot's wrist can follow at the path's spacing.
+std::vector<Eigen::Vector3d> smoothed_normals(const RimPath& path, double sigma) {
+  const std::size_t n = path.normals.size();
+  std::vector<Eigen::Vector3d> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Vector3d sum = path.normals[i];
+    for (int side : {-1, 1}) {
+      for (std::size_t k = 1; 2 * k < n; ++k) {
+        const std::size_t j = (i + n + side * static_cast<std::ptrdiff_t>(k)) % n;
+        double ds = std::abs(path.s[j] - path.s[i]);
+        ds = std::min(ds, path.length - ds);
+        if (ds > 3 * sigma) break;
+        sum += std::exp(-0.5 * (ds / sigma) * (ds / sigma)) * path.normals[j];
+      }
+    }
+    out[i] = sum.normalized();
+  }
+  return out;
+}
+
 ToolPath surface_frames(const RimPath& path, const SoleFrame& frame, const FramesOptions& options) {
   ToolPath out;
   out.method = "surface";
@@ -62,8 +91,10 @@ ToolPath surface_frames(const RimPath& path, const SoleFrame& frame, const Frame
       (Eigen::AngleAxisd(-options.lead_deg * kDeg, Eigen::Vector3d::UnitY()) *
        Eigen::AngleAxisd(-options.tilt_deg * kDeg, Eigen::Vector3d::UnitX()))
           .toRotationMatrix();
+  const std::vector<Eigen::Vector3d> axes =
+      options.smooth_mm > 0 ? smoothed_normals(path, options.smooth_mm) : path.normals;
   for (std::size_t i = 0; i < path.points.size(); ++i) {
-    const Eigen::Vector3d z = -path.normals[i];
+    const Eigen::Vector3d z = -axes[i];
     const Eigen::Vector3d along = options.spin == "fixed" ? toe_mesh : path.tangents[i];
     Eigen::Vector3d x = along - along.dot(z) * z;
     if (x.norm() < 1e-9) {

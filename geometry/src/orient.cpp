@@ -142,39 +142,41 @@ struct SideEvidence {
 std::pair<SideEvidence, SideEvidence> sides(const TriMesh& mesh, const Eigen::Vector3d& axis) {
   SideEvidence plus, minus;
   const double facing = std::cos(kSideDeg * kDeg);
-  std::vector<std::pair<Eigen::Vector3d, double>> normals;  // unit normal, area
-  normals.reserve(mesh.triangles.size());
-  for (const auto& t : mesh.triangles) {
-    const Eigen::Vector3d n2 = (mesh.vertices[t[1]] - mesh.vertices[t[0]])
-                                   .cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
-    const double twice_area = n2.norm();
-    if (!(twice_area > 0)) continue;
-    const Eigen::Vector3d n = n2 / twice_area;
-    normals.emplace_back(n, twice_area / 2);
+  // Unit normal and area of each face; computed again in the second pass rather than stored
+  // (32 bytes a face, which on a large mesh cost more in memory traffic than the arithmetic).
+  auto for_each_face = [&mesh](auto&& visit) {
+    for (const auto& t : mesh.triangles) {
+      const Eigen::Vector3d n2 = (mesh.vertices[t[1]] - mesh.vertices[t[0]])
+                                     .cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+      const double twice_area = n2.norm();
+      if (!(twice_area > 0)) continue;
+      visit(Eigen::Vector3d(n2 / twice_area), twice_area / 2);
+    }
+  };
+  for_each_face([&](const Eigen::Vector3d& n, double area) {
     const double c = n.dot(axis);
     if (c > facing) {
-      plus.mean_normal += n * (twice_area / 2);
-      plus.area += twice_area / 2;
+      plus.mean_normal += n * area;
+      plus.area += area;
     } else if (c < -facing) {
-      minus.mean_normal += n * (twice_area / 2);
-      minus.area += twice_area / 2;
+      minus.mean_normal += n * area;
+      minus.area += area;
     }
-  }
+  });
   const double flat = std::cos(kFlatDeg * kDeg);
   for (SideEvidence* side : {&plus, &minus}) {
     if (side->mean_normal.norm() > 0) side->mean_normal.normalize();
   }
   double plus_flat = 0, minus_flat = 0;
-  for (const auto& [n, area] : normals) {
+  for_each_face([&](const Eigen::Vector3d& n, double area) {
     if (plus.area > 0 && n.dot(plus.mean_normal) > flat) plus_flat += area;
     if (minus.area > 0 && n.dot(minus.mean_normal) > flat) minus_flat += area;
-  }
+  });
   plus.flat = plus.area > 0 ? plus_flat / plus.area : 0;
   minus.flat = minus.area > 0 ? minus_flat / minus.area : 0;
   return {plus, minus};
 }
 
-/// Widest extent along `side` of the vertices in each half of the length along `toe`.
 std::pair<double, double> end_widths(const TriMesh& mesh, const Eigen::Vector3d& toe,
                                      const Eigen::Vector3d& side) {
   double lo = INFINITY, hi = -INFINITY;

@@ -37,7 +37,6 @@ bool intersect_triangle(const Eigen::Vector3d& o, const Eigen::Vector3d& d, cons
 struct RayCaster::Impl {
   std::shared_ptr<const TriMesh> mesh;  // shared, so the caster stays valid without a copy
   std::vector<float> vertices;      // x, y, z, pad per vertex (Embree reads 16 bytes)
-  std::vector<unsigned> indices;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::string error;
@@ -61,20 +60,25 @@ RayCaster::RayCaster(std::shared_ptr<const TriMesh> shared_mesh) : impl_(std::ma
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     for (int k = 0; k < 3; ++k) m.vertices[4 * i + k] = static_cast<float>(mesh.vertices[i][k]);
   }
-  m.indices.resize(3 * mesh.triangles.size());
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-    for (int k = 0; k < 3; ++k) m.indices[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
-  }
   m.device = rtcNewDevice(nullptr);
   if (!m.device) throw std::runtime_error("embree: cannot create a device");
   rtcSetDeviceErrorFunction(m.device, record_error, &m.error);
   m.scene = rtcNewScene(m.device);
-  rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_MEDIUM);
+  // COMPACT: the tree refers to the shared buffers instead of copying the triangles into its
+  // leaves (Embree 3, rtcSetSceneFlags), which saves memory on large meshes.
+  rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_COMPACT);
+  // LOW: Embree's fast (Morton-code) builder. A run casts a few thousand rays, so building a
+  // better tree costs more than it saves (Embree 3 API, rtcSetSceneBuildQuality).
+  rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_LOW);
   RTCGeometry geometry = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_TRIANGLE);
   rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                              m.vertices.data(), 0, 4 * sizeof(float), mesh.vertices.size());
-  rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.indices.data(),
-                             0, 3 * sizeof(unsigned), mesh.triangles.size());
+  // The mesh's own triangles are the index buffer: three int32 each, 12 bytes apart, indices
+  // checked non-negative by the import; the mesh lives as long as the caster.
+  static_assert(sizeof(Eigen::Vector3i) == 3 * sizeof(unsigned), "Vector3i must be packed");
+  rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                             mesh.triangles.data(), 0, sizeof(Eigen::Vector3i),
+                             mesh.triangles.size());
   rtcCommitGeometry(geometry);
   rtcAttachGeometry(m.scene, geometry);
   rtcReleaseGeometry(geometry);

@@ -153,41 +153,125 @@ RimPath resample(const Rim& rim, const RayCaster& caster, const SoleFrame& frame
                         : std::max(3, static_cast<int>(std::lround(length / options.spacing_mm)));
   const double step = length / count;
 
-  RimPath path;
-  path.length = length;
   double top_z = -INFINITY;  // start every recast ray above the mesh
   for (const auto& v : caster.mesh().vertices) top_z = std::max(top_z, (T_sole_mesh * v).z());
   top_z += 1.0;
 
-  std::size_t segment = 0;  // index of the vertex that starts the segment holding s
-  for (int k = 0; k < count; ++k) {
-    double s = s_start + k * step;
-    if (s >= length) s -= length;
-    // Segments are visited in order from the start, wrapping once; find the one holding s.
-    auto segment_end = [&](std::size_t i) { return i + 1 < n ? s_vertex[i + 1] : length; };
-    if (k == 0) {
-      segment = std::upper_bound(s_vertex.begin(), s_vertex.end(), s) - s_vertex.begin() - 1;
-    }
-    std::size_t guard = 0;
-    while (!(s >= s_vertex[segment] && s <= segment_end(segment)) && guard++ <= n) {
-      segment = (segment + 1) % n;
-    }
-    const std::size_t next = (segment + 1) % n;
-    const double seg_len = segment_end(segment) - s_vertex[segment];
-    const double u = seg_len > 0 ? (s - s_vertex[segment]) / seg_len : 0.0;
-    const Eigen::Vector2d p = (1 - u) * xy[segment] + u * xy[next];
-
-    // Cast again at the resampled position: interpolating between hits would cut corners.
-    const auto hit = detail::drape_point(caster, frame, p, top_z, options.normal_radius_mm);
+  const detail::SurfacePatches patches(caster.mesh());
+  // The rim's sole-frame xy at arc position s (any real s: the loop wraps).
+  auto xy_at = [&](double s) {
+    s = std::fmod(s, length);
+    if (s < 0) s += length;
+    const std::size_t i = std::upper_bound(s_vertex.begin(), s_vertex.end(), s) - s_vertex.begin() - 1;
+    const double end = i + 1 < n ? s_vertex[i + 1] : length;
+    const double u = end > s_vertex[i] ? (s - s_vertex[i]) / (end - s_vertex[i]) : 0.0;
+    return Eigen::Vector2d((1 - u) * xy[i] + u * xy[(i + 1) % n]);
+  };
+  // Cast again at the resampled position: interpolating between hits would cut corners.
+  auto cast = [&](double s, double normal_radius, int k) {
+    const Eigen::Vector2d p = xy_at(s);
+    const auto hit = detail::drape_point(caster, patches, frame, p, top_z, normal_radius);
     if (!hit) {
       std::ostringstream message;
       message << "point " << k << " at (" << p.x() << ", " << p.y()
               << ") mm of the sole frame does not project onto the mesh";
       throw std::runtime_error(message.str());
     }
-    path.points.push_back(hit->point);
-    path.normals.push_back(hit->normal);
-    path.s.push_back(k * step);
+    return *hit;
+  };
+
+  // Equal chords, not equal arc: on a tread the draped rim dips into every groove, so equal arc
+  // lengths give chords from 60 % to 100 % of the spacing. A walk from the start puts each next
+  // point at the first position along the rim whose cast point lies the chord from the last
+  // (stepping a quarter chord, then bisecting). A step in the surface (a heel breast, a lug) has
+  // no point at exactly that chord: the side of it nearer the chord is taken.
+  const double s_end = s_start + length;
+  std::vector<double> s_points(count + 1);
+  std::vector<Eigen::Vector3d> points(count + 1);
+  // chord_at(k): the chord of step k. Returns where step `count` ends (the start again, ideally).
+  auto walk = [&](const auto& chord_at) {
+    s_points[0] = s_start;
+    points[0] = cast(s_start, 0, 0).point;
+    for (int k = 1; k <= count; ++k) {
+      const Eigen::Vector3d last = points[k - 1];
+      const double c = chord_at(k);
+      double lo = s_points[k - 1], hi = lo;
+      Eigen::Vector3d at_lo = last, at_hi = last;
+      for (int tries = 0; (at_hi - last).norm() < c; ++tries) {
+        if (tries > 64) {  // 16 chords of rim without getting c away: the rim stalls here
+          throw std::runtime_error("the rim near arc position " + std::to_string(lo - s_start) +
+                                   " mm stays within " + std::to_string(c) + " mm of point " +
+                                   std::to_string(k - 1) + " for 16 spacings");
+        }
+        lo = hi;
+        at_lo = at_hi;
+        hi += c / 4;
+        at_hi = cast(hi, 0, k).point;
+      }
+      for (int it = 0; it < 24; ++it) {  // c / 4 / 2^24: below 1e-6 mm for any spacing < 60 mm
+        const double mid = 0.5 * (lo + hi);
+        const Eigen::Vector3d at_mid = cast(mid, 0, k).point;
+        if ((at_mid - last).norm() < c) {
+          lo = mid;
+          at_lo = at_mid;
+        } else {
+          hi = mid;
+          at_hi = at_mid;
+        }
+      }
+      // At a step the two ends stay apart in space however close they come along the rim.
+      const bool low = std::abs((at_lo - last).norm() - c) < std::abs((at_hi - last).norm() - c);
+      s_points[k] = low ? lo : hi;
+      points[k] = low ? at_lo : at_hi;
+    }
+    return s_points[count];
+  };
+  // One chord c for every step, solved (regula falsi, Illinois) so that `count` steps close the
+  // loop. Chord <= arc, so c = length / count overshoots or lands, and half of it falls short.
+  auto miss = [&](double c) { return walk([c](int) { return c; }) - s_end; };  // > 0: too long
+  double c_hi = step, f_hi = miss(c_hi);
+  // Cast points may lie a hair farther apart than the polyline between them is long, where the
+  // surface bulges between the rim's vertices: widen the bracket a little then.
+  for (int widen = 0; f_hi < 0 && widen < 8; ++widen) f_hi = miss(c_hi *= 1.02);
+  double c_lo = 0.5 * step, f_lo = miss(c_lo);
+  if (f_hi < 0 || f_lo > 0) {
+    throw std::runtime_error("the rim folds back on itself: no equal chord closes it in " +
+                             std::to_string(count) + " points");
+  }
+  double c = c_hi, f = f_hi;
+  int kept = 0;  // Illinois: halve the weight of an end kept twice in a row
+  for (int it = 0; it < 60 && c_hi - c_lo > 1e-9 * step && std::abs(f) > 1e-7 * step; ++it) {
+    c = (c_lo * f_hi - c_hi * f_lo) / (f_hi - f_lo);
+    f = miss(c);
+    if (f > 0) {
+      c_hi = c, f_hi = f;
+      if (kept == 1) f_lo /= 2;
+      kept = 1;
+    } else {
+      c_lo = c, f_lo = f;
+      if (kept == -1) f_hi /= 2;
+      kept = -1;
+    }
+  }
+  // Where a step in the surface makes the miss jump, no one chord closes the loop; the last walk
+  // spreads what is left over every step instead of putting it into the closing chord: step k's
+  // chord is c scaled by the arc still to go over the arc the walk with c still had to go there.
+  if (std::abs(f) > 1e-7 * step) {
+    f = miss(c);
+    const std::vector<double> guide = s_points;
+    walk([&](int k) {
+      const double ahead = guide[count] - guide[k - 1];
+      return ahead > 0 ? c * (s_end - s_points[k - 1]) / ahead : c;
+    });
+  }
+
+  RimPath path;
+  path.length = length;
+  for (int k = 0; k < count; ++k) {
+    const detail::SurfacePoint hit = cast(s_points[k], options.normal_radius_mm, k);
+    path.points.push_back(hit.point);
+    path.normals.push_back(hit.normal);
+    path.s.push_back(s_points[k] - s_start);  // arc position along the rim
   }
 
   // Tangents by central differences of the resampled points (second-order on equal spacing).

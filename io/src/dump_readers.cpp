@@ -307,6 +307,8 @@ PlyData parse_ply_data(std::string_view bytes, const std::string& origin) {
   PlyData data;
   Body body(bytes, header_end + end_marker.size(), origin);
   for (const Element& element : elements) {
+    // No properties, no data: skipped, so a huge count cannot spin on nothing.
+    if (element.properties.empty()) continue;
     const bool is_vertex = element.name == "vertex", is_face = element.name == "face";
     int xyz[3] = {-1, -1, -1}, nxyz[3] = {-1, -1, -1}, indices = -1;
     for (std::size_t p = 0; p < element.properties.size(); ++p) {
@@ -342,10 +344,17 @@ PlyData parse_ply_data(std::string_view bytes, const std::string& origin) {
           continue;
         }
         const double count = body.read(property.count_type);
-        if (count < 0 || count > 1e6) throw FileError(origin + ": bad list length in the PLY body");
+        // Negated so that a NaN (a float count type) is refused too.
+        if (!(count >= 0 && count <= 1e6)) throw FileError(origin + ": bad list length in the PLY body");
         for (int k = 0; k < static_cast<int>(count); ++k) {
           const double value = body.read(property.type);
-          if (is_face && static_cast<int>(p) == indices) polygon.push_back(static_cast<int>(value));
+          if (!(is_face && static_cast<int>(p) == indices)) continue;
+          // Checked before the conversion to int, which a value outside int's range (or a NaN,
+          // from a float index type) would make undefined.
+          if (!(value >= 0 && value < 2147483647.0)) {
+            throw FileError(origin + ": a face refers to a vertex that does not exist");
+          }
+          polygon.push_back(static_cast<int>(value));
         }
       }
       if (is_vertex) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 namespace solepath::io::detail {
@@ -125,9 +126,13 @@ CheckReport check_mesh(TriMesh& mesh, const std::string& path) {
                     " faces are degenerate)");
   }
 
+  // Faces around each vertex, built once and again only when a step below drops faces (a
+  // large mesh usually drops none, and building it costs two passes and 14 bytes a face).
+  std::optional<VertexFaces> around_faces(std::in_place, mesh);
+
   // ---- duplicate faces: the same three vertices (either winding) as an earlier face
   {
-    const VertexFaces around(mesh);
+    const VertexFaces& around = *around_faces;
     std::vector<char> drop(mesh.triangles.size(), 0);
     for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
       Eigen::Vector3i key = mesh.triangles[f];
@@ -145,7 +150,10 @@ CheckReport check_mesh(TriMesh& mesh, const std::string& path) {
       }
     }
     report.duplicates = static_cast<std::size_t>(std::count(drop.begin(), drop.end(), 1));
-    drop_faces(mesh, drop);
+    if (report.duplicates > 0) {
+      around_faces.reset();
+      drop_faces(mesh, drop);
+    }
   }
 
   // ---- parts: faces connected through shared vertices; keep the largest by area
@@ -184,6 +192,7 @@ CheckReport check_mesh(TriMesh& mesh, const std::string& path) {
       }
       std::vector<char> drop(mesh.triangles.size(), 0);
       for (std::size_t f = 0; f < mesh.triangles.size(); ++f) drop[f] = root_of_face[f] != parts[0].second;
+      around_faces.reset();
       drop_faces(mesh, drop);
       report.dropped_parts = parts.size() - 1;
       report.kept_area_fraction = largest / total_area;
@@ -196,7 +205,8 @@ CheckReport check_mesh(TriMesh& mesh, const std::string& path) {
   std::vector<char> same_direction(3 * face_count, 0);       // the neighbour runs the edge the same way
   std::vector<std::pair<std::int32_t, std::int32_t>> open_edges;
   {
-    const VertexFaces around(mesh);
+    if (!around_faces) around_faces.emplace(mesh);
+    const VertexFaces& around = *around_faces;
     std::vector<std::int32_t> sharing;
     for (std::size_t f = 0; f < face_count; ++f) {
       const Eigen::Vector3i& t = mesh.triangles[f];
@@ -284,19 +294,25 @@ CheckReport check_mesh(TriMesh& mesh, const std::string& path) {
   // ---- vertices in order of first use; unused ones go
   {
     std::vector<std::int32_t> new_index(mesh.vertices.size(), -1);
-    std::vector<Eigen::Vector3d> vertices;
-    vertices.reserve(mesh.vertices.size());
-    for (auto& t : mesh.triangles) {
+    std::int32_t used = 0;
+    bool in_order = true;  // the welders number vertices by first use: usually nothing moves
+    for (const auto& t : mesh.triangles) {
       for (int k = 0; k < 3; ++k) {
         std::int32_t& n = new_index[t[k]];
-        if (n < 0) {
-          n = static_cast<std::int32_t>(vertices.size());
-          vertices.push_back(mesh.vertices[t[k]]);
-        }
-        t[k] = n;
+        if (n < 0) n = used++;
+        in_order = in_order && n == t[k];
       }
     }
-    mesh.vertices = std::move(vertices);
+    if (!in_order || static_cast<std::size_t>(used) != mesh.vertices.size()) {
+      std::vector<Eigen::Vector3d> vertices(static_cast<std::size_t>(used));
+      for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+        if (new_index[v] >= 0) vertices[static_cast<std::size_t>(new_index[v])] = mesh.vertices[v];
+      }
+      for (auto& t : mesh.triangles) {
+        for (int k = 0; k < 3; ++k) t[k] = new_index[t[k]];
+      }
+      mesh.vertices = std::move(vertices);
+    }
   }
 
   // ---- what the user should know

@@ -2,6 +2,7 @@
 // rest, libsolepath_scan for point clouds), run the mesh checks, decide the units, scale to mm.
 #include "../scan/solepath_scan.h"
 #include "readers.hpp"
+#include "zip_check.hpp"
 #include "solepath/io/error.hpp"
 #include "solepath/io/mesh_import.hpp"
 #include "solepath/io/sha256.hpp"
@@ -21,6 +22,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <future>
 #include <sstream>
 
 namespace solepath::io {
@@ -78,16 +80,38 @@ detail::RawMesh read_with_assimp(const std::string& path) {
                                   aiComponent_TEXTURES | aiComponent_LIGHTS |
                                   aiComponent_CAMERAS | aiComponent_MATERIALS);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const unsigned flags = aiProcess_RemoveComponent | aiProcess_Triangulate |
-                         aiProcess_PreTransformVertices | aiProcess_SortByPType;
-  // From the path, not from memory, so formats with side files (glTF .bin buffers) work.
-  const aiScene* scene = importer.ReadFile(path, flags);
-  if (!scene || !scene->mRootNode) {
+  auto refuse = [&] {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "not a mesh format assimp reads";
     std::replace(why.begin(), why.end(), '\n', ' ');
     throw FileError(path + ": cannot read as a mesh (" + why + ")");
+  };
+  // From the path, not from memory, so formats with side files (glTF .bin buffers) work. In two
+  // passes (assimp runs the steps in its own order either way: PreTransformVertices before
+  // Triangulate before SortByPType): assimp 5.2's Triangulate aborts the process (ai_assert
+  // numOut != mNumFaces) on a face of 0 indices, which its PLY loader makes of a 0-length list
+  // (fuzz_import, docs/safety.md "Fuzzing"). In between, faces of fewer than 3 indices - points
+  // and lines, which SortByPType would drop anyway - are dropped and the mesh types recomputed.
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_PreTransformVertices);
+  if (!scene || !scene->mRootNode) refuse();
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    aiMesh* am = scene->mMeshes[m];
+    unsigned kept = 0, types = 0;
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      aiFace& face = am->mFaces[f];
+      if (face.mNumIndices < 3) continue;
+      types |= face.mNumIndices == 3 ? aiPrimitiveType_TRIANGLE : aiPrimitiveType_POLYGON;
+      // Swapped, not copied: the dropped faces' indices stay in the array, which delete[] frees.
+      std::swap(am->mFaces[kept].mNumIndices, face.mNumIndices);
+      std::swap(am->mFaces[kept].mIndices, face.mIndices);
+      ++kept;
+    }
+    am->mNumFaces = kept;
+    am->mPrimitiveTypes = kept > 0 ? types : aiPrimitiveType_POINT;  // SortByPType removes it
   }
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType);
+  if (!scene || !scene->mRootNode) refuse();
   // Merge every mesh (node transforms already applied) and weld vertices by exact position.
   detail::RawMesh raw;
   std::size_t face_count = 0;
@@ -385,36 +409,52 @@ void ImportOptions::validate() const {
 
 ImportedMesh import_mesh(const std::string& path, const ImportOptions& options) {
   options.validate();
-  const detail::MappedFile file(path);
-  const std::string_view bytes = file.bytes();
   ImportedMesh result;
   result.path = path;
   result.format = lower_extension(path);
-  if (bytes.empty()) throw FileError(path + ": the file is empty");
-  result.sha256 = sha256_hex(bytes);
-  refuse_known_non_meshes(bytes, result.format, path);
-
   geometry::TriMesh mesh;
-  if (is_scan_format(result.format)) {
-    mesh = reconstruct_scan(path, nullptr, options, result);
-  } else {
-    const bool native_format = result.format == "stl" || result.format == "ply";
-    if (options.reader == "native" && !native_format) {
-      throw std::invalid_argument("reader = 'native': reads STL and PLY only, not ." + result.format);
-    }
-    const bool native = native_format && options.reader != "assimp";
-    detail::RawMesh raw = !native                    ? read_with_assimp(path)
-                          : result.format == "stl" ? detail::read_stl(bytes, path)
-                                                   : detail::read_ply(bytes, path);
-    result.reader = native ? "native" : "assimp";
-    result.faces_in_file = static_cast<int>(std::min<std::size_t>(raw.faces_in_file, 0x7FFFFFFF));
-    result.warnings = std::move(raw.warnings);
-    if (!raw.points.empty()) {
-      // A PLY with vertices and no faces is a point-cloud scan.
-      mesh = reconstruct_scan(path, &raw.points, options, result);
+  {
+    // The mapping ends with this block: its pages count in the peak memory, and the checks and
+    // the ray caster's tree below need the mesh only.
+    const detail::MappedFile file(path);
+    const std::string_view bytes = file.bytes();
+    if (bytes.empty()) throw FileError(path + ": the file is empty");
+    refuse_known_non_meshes(bytes, result.format, path);
+    // The hash runs on the second core while this one reads; the future's destructor waits for
+    // it, and it is declared after the mapping, so the bytes outlive it on every path.
+    std::future<std::string> hash =
+        std::async(std::launch::async, [bytes] { return sha256_hex(bytes); });
+
+    if (is_scan_format(result.format)) {
+      mesh = reconstruct_scan(path, nullptr, options, result);
     } else {
-      mesh = std::move(raw.mesh);
+      const bool native_format = result.format == "stl" || result.format == "ply";
+      if (options.reader == "native" && !native_format) {
+        throw std::invalid_argument("reader = 'native': reads STL and PLY only, not ." +
+                                    result.format);
+      }
+      const bool native = native_format && options.reader != "assimp";
+      // STL or PLY through assimp (to compare readers) only once our reader accepts the file:
+      // assimp 5.2's PLY loader crashes on some malformed files (fuzz_import), ours refuses them.
+      if (native_format && !native) {
+        if (result.format == "stl") detail::read_stl(bytes, path);
+        else detail::read_ply(bytes, path);
+      }
+      if (result.format == "3mf") detail::check_zip(bytes, path);  // assimp aborts on bad CRCs
+      detail::RawMesh raw = !native                    ? read_with_assimp(path)
+                            : result.format == "stl" ? detail::read_stl(bytes, path)
+                                                     : detail::read_ply(bytes, path);
+      result.reader = native ? "native" : "assimp";
+      result.faces_in_file = static_cast<int>(std::min<std::size_t>(raw.faces_in_file, 0x7FFFFFFF));
+      result.warnings = std::move(raw.warnings);
+      if (!raw.points.empty()) {
+        // A PLY with vertices and no faces is a point-cloud scan.
+        mesh = reconstruct_scan(path, &raw.points, options, result);
+      } else {
+        mesh = std::move(raw.mesh);
+      }
     }
+    result.sha256 = hash.get();
   }
   const detail::CheckReport checks = detail::check_mesh(mesh, path);
   record_checks(checks, result);

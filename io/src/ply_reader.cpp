@@ -3,6 +3,7 @@
 // (assimp reads everything as float32), so our own double-precision dumps read back exactly.
 #include "readers.hpp"
 #include "solepath/io/error.hpp"
+#include "solepath/io/message_text.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -145,8 +146,13 @@ class DataCursor {
     double v = 0;
     auto result = std::from_chars(begin, end, v);
     if (result.ec != std::errc()) {
-      const std::size_t shown = std::min<std::size_t>(16, static_cast<std::size_t>(end - begin));
-      throw FileError(path_ + ": PLY: '" + std::string(begin, shown) + "' in " + where() +
+      // The word that is not a number (at most 16 bytes), made printable: the message is one line.
+      std::size_t shown = 0;
+      while (shown < 16 && begin + shown < end &&
+             !std::isspace(static_cast<unsigned char>(begin[shown]))) {
+        ++shown;
+      }
+      throw FileError(path_ + ": PLY: '" + one_line({begin, shown}) + "' in " + where() +
                       " is not a number");
     }
     if (is_integer(type) && v != std::floor(v)) {
@@ -281,6 +287,9 @@ RawMesh read_ply(std::string_view bytes, const std::string& path) {
   Welder welder(point_set ? 0 : static_cast<std::size_t>(vertex_element->count));
   std::size_t short_faces = 0;
   for (const auto& e : elements) {
+    // An element without properties has no data, however large its count (a loop over 2^64
+    // empty elements would never end).
+    if (e.properties.empty()) continue;
     const bool is_vertex = &e == vertex_element, is_face = &e == face_element;
     if (is_vertex) {
       if (e.count > 0x7FFFFFFEu) throw FileError(path + ": PLY has more than 2^31 vertices");
@@ -304,16 +313,20 @@ RawMesh read_ply(std::string_view bytes, const std::string& path) {
         }
         const double n = cursor.value(prop.count_type, e.name.c_str());
         if (n < 0) throw FileError(path + ": PLY: a negative list length in " + e.name);
+        // Compared as a double first: an ASCII length such as 1e300 does not fit a size_t.
+        if (n > static_cast<double>(cursor.remaining())) cursor.end_of_file(e.name.c_str());
         const auto count = static_cast<std::size_t>(n);
-        if (count > cursor.remaining()) cursor.end_of_file(e.name.c_str());
         const bool corners = is_face && static_cast<int>(k) == index_list;
         std::int32_t first = 0, previous = 0;
         for (std::size_t j = 0; j < count; ++j) {
           const double v = cursor.value(prop.type, e.name.c_str());
           if (!corners) continue;
           if (v < 0 || v >= static_cast<double>(remap.size())) {
+            // Shortest form of the value (to_chars): an ASCII index may be far outside long long.
+            char shown[32];
+            const auto written = std::to_chars(shown, shown + sizeof shown, v).ptr;
             throw FileError(path + ": PLY face " + std::to_string(i) + " refers to vertex " +
-                            std::to_string(static_cast<long long>(v)) + " (the file has " +
+                            std::string(shown, written) + " (the file has " +
                             std::to_string(remap.size()) + ")");
           }
           const std::int32_t index = remap[static_cast<std::size_t>(v)];

@@ -36,6 +36,11 @@ class Welder {
   /// `expected` sizes the table for that many distinct positions (it grows when exceeded).
   explicit Welder(std::size_t expected);
   int add(const Eigen::Vector3d& position);
+  /// Hints for a position add() will see soon (a cache miss per lookup is most of the cost on
+  /// large files): prefetch_slot() fetches its slot, prefetch_vertex() - called later, once the
+  /// slot is in cache - the vertex the slot points at. Neither changes anything.
+  void prefetch_slot(const Eigen::Vector3d& position) const noexcept;
+  void prefetch_vertex(const Eigen::Vector3d& position) const noexcept;
   std::size_t size() const noexcept { return vertices_.size(); }
   std::vector<Eigen::Vector3d> take_vertices() { return std::move(vertices_); }
 

@@ -19,6 +19,7 @@
 #include <stdexcept>
 
 #include "solepath/io/error.hpp"
+#include "solepath/io/message_text.hpp"
 
 namespace solepath::io {
 
@@ -35,8 +36,9 @@ class RobotParser {
  public:
   explicit RobotParser(std::string origin) : origin_(std::move(origin)) {}
 
+  // One line whatever the file holds: YAML's messages and the keys quoted may carry its bytes.
   [[noreturn]] void fail(const std::string& message) const {
-    throw std::invalid_argument("robot file " + origin_ + ": " + message);
+    throw std::invalid_argument(one_line("robot file " + origin_ + ": " + message));
   }
 
   static std::string at_line(const YAML::Node& node) {

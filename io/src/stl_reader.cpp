@@ -33,21 +33,26 @@ RawMesh read_binary(std::string_view bytes, const std::string& path, std::uint32
   raw.faces_in_file = count;
   // A closed mesh has about half as many vertices as triangles.
   Welder welder(count / 2 + 16);
-  raw.mesh.triangles.reserve(count);
-  const char* triangle = bytes.data() + kHeaderBytes;
-  for (std::uint32_t f = 0; f < count; ++f, triangle += kTriangleBytes) {
-    float corners[9];
-    std::memcpy(corners, triangle + 12, sizeof corners);
-    Eigen::Vector3i indices;
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d p(corners[3 * k], corners[3 * k + 1], corners[3 * k + 2]);
-      if (!p.allFinite()) {
-        throw FileError(path + ": triangle " + std::to_string(f) + " of " + std::to_string(count) +
-                        " has a coordinate that is not a finite number");
-      }
-      indices[k] = welder.add(p);
+  raw.mesh.triangles.resize(count);
+  const char* first = bytes.data() + kHeaderBytes;
+  auto corner = [first](std::size_t c) {
+    float xyz[3];
+    std::memcpy(xyz, first + c / 3 * kTriangleBytes + 12 + 12 * (c % 3), sizeof xyz);
+    return Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+  };
+  // The table lookups of later corners are started ahead of time (slot, then vertex), so their
+  // cache misses overlap; the welding itself stays in file order.
+  constexpr std::size_t kSlotAhead = 16, kVertexAhead = 8;
+  const std::size_t corners = std::size_t{count} * 3;
+  for (std::size_t c = 0; c < corners; ++c) {
+    if (c + kSlotAhead < corners) welder.prefetch_slot(corner(c + kSlotAhead));
+    if (c + kVertexAhead < corners) welder.prefetch_vertex(corner(c + kVertexAhead));
+    const Eigen::Vector3d p = corner(c);
+    if (!p.allFinite()) {
+      throw FileError(path + ": triangle " + std::to_string(c / 3) + " of " +
+                      std::to_string(count) + " has a coordinate that is not a finite number");
     }
-    raw.mesh.triangles.push_back(indices);
+    raw.mesh.triangles[c / 3][static_cast<int>(c % 3)] = welder.add(p);
   }
   raw.mesh.vertices = welder.take_vertices();
   return raw;
@@ -186,6 +191,15 @@ void Welder::rehash(std::size_t slot_count) {
     while (slots_[s] >= 0) s = (s + 1) & mask_;
     slots_[s] = static_cast<std::int32_t>(i);
   }
+}
+
+void Welder::prefetch_slot(const Eigen::Vector3d& position) const noexcept {
+  __builtin_prefetch(&slots_[hash_position(position) & mask_]);
+}
+
+void Welder::prefetch_vertex(const Eigen::Vector3d& position) const noexcept {
+  const std::int32_t index = slots_[hash_position(position) & mask_];
+  if (index >= 0) __builtin_prefetch(&vertices_[static_cast<std::size_t>(index)]);
 }
 
 int Welder::add(const Eigen::Vector3d& position) {

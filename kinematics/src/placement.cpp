@@ -6,11 +6,15 @@
 // Only the refined best candidates are solved in full.
 #include "solepath/kinematics/placement.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <iomanip>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -83,7 +87,7 @@ class Search {
   /// The cheap score: > 0 the bound on the clearance; <= 0 minus the fraction of scored poses no
   /// configuration serves.
   double score(Candidate& c) {
-    ++evaluated_;
+    evaluated_.fetch_add(1, std::memory_order_relaxed);
     const std::vector<int>& scored_ = all_poses_ ? all_ : subset_;
     const Eigen::Isometry3d T_base = T_base_part(c);
     std::array<double, 8> worst;
@@ -144,7 +148,7 @@ class Search {
     return c;
   }
 
-  int evaluated() const { return evaluated_; }
+  int evaluated() const { return evaluated_.load(); }
   /// Score every pose from now on (refinement), not the grid's subset.
   void score_all_poses() { all_poses_ = true; }
 
@@ -158,7 +162,7 @@ class Search {
   std::vector<int> subset_, all_;  // the poses scored on the grid, and in refinement
   bool all_poses_ = false;
   int spins_ = 1;
-  int evaluated_ = 0;
+  std::atomic<int> evaluated_{0};  // score() runs on several threads
 };
 
 }  // namespace
@@ -190,47 +194,58 @@ Placement place_part(const std::vector<Eigen::Isometry3d>& T_part_tcp, double pa
   const double dr = r_max / kRadii;
   const double dalpha = kAzimuths > 1 ? 2 * alpha_max / (kAzimuths - 1) : 0;
   const double dtheta = 2 * kPi / kTurns;
-  std::vector<Candidate> grid;
-  for (int a = 0; a < kRadii; ++a) {
-    for (int b = 0; b < kAzimuths; ++b) {
-      for (int c = 0; c < kTurns; ++c) {
-        Candidate candidate;
-        candidate.r = (a + 0.5) * dr;
-        candidate.alpha = -alpha_max + b * dalpha;
-        candidate.theta = c * dtheta;
-        search.score(candidate);
-        grid.push_back(candidate);
-      }
-    }
-  }
+  // Every candidate is scored on its own and the results are reduced in a fixed order, so the
+  // parallel loops (TBB) choose exactly what a sequential search would.
+  std::vector<Candidate> grid(std::size_t{kRadii} * kAzimuths * kTurns);
+  tbb::parallel_for(std::size_t{0}, grid.size(), [&](std::size_t i) {
+    const auto a = int(i / (kAzimuths * kTurns)), b = int(i / kTurns % kAzimuths),
+               c = int(i % kTurns);
+    Candidate& candidate = grid[i];
+    candidate.r = (a + 0.5) * dr;
+    candidate.alpha = -alpha_max + b * dalpha;
+    candidate.theta = c * dtheta;
+    search.score(candidate);
+  });
   std::stable_sort(grid.begin(), grid.end(),
                    [](const Candidate& x, const Candidate& y) { return x.score > y.score; });
 
-  Placement best;
-  best.clearance = -1;
-  std::string first_error;  // of the best-scored candidate that failed
+  struct Refined {
+    Eigen::Isometry3d T_base_part = Eigen::Isometry3d::Identity();
+    std::optional<JointPath> path;
+    std::string error;
+  };
   const int refined = std::min<int>(kRefined, int(grid.size()));
+  std::vector<Refined> results(static_cast<std::size_t>(refined));
   search.score_all_poses();
-  for (int i = 0; i < refined; ++i) {
+  tbb::parallel_for(0, refined, [&](int i) {
+    Refined& out = results[static_cast<std::size_t>(i)];
     search.score(grid[i]);  // on every pose now
     const Candidate c = search.refine(grid[i], dr / 2, dalpha / 2, dtheta / 2, r_max, alpha_max);
     if (c.score < 0) {  // even the cheap bound fails somewhere
-      if (first_error.empty()) {
-        first_error = "every configuration misses " + number(-100 * c.score) + " % of the poses";
-      }
-      continue;
+      out.error = "every configuration misses " + number(-100 * c.score) + " % of the poses";
+      return;
     }
     Cell placed = cell;
     placed.T_base_part = search.T_base_part(c);
+    out.T_base_part = placed.T_base_part;
     try {
-      JointPath path = solve_ik(T_part_tcp, robot, placed, ik_options, spin);
-      if (path.min_clearance > best.clearance) {
-        best.T_base_part = placed.T_base_part;
-        best.clearance = path.min_clearance;
-        best.path = std::move(path);
-      }
+      out.path = solve_ik(T_part_tcp, robot, placed, ik_options, spin);
     } catch (const std::runtime_error& e) {
-      if (first_error.empty()) first_error = e.what();
+      out.error = e.what();
+    }
+  });
+  Placement best;
+  best.clearance = -1;
+  std::string first_error;  // of the best-scored candidate that failed
+  for (Refined& r : results) {
+    if (!r.path) {
+      if (first_error.empty()) first_error = r.error;
+      continue;
+    }
+    if (r.path->min_clearance > best.clearance) {
+      best.T_base_part = r.T_base_part;
+      best.clearance = r.path->min_clearance;
+      best.path = std::move(*r.path);
     }
   }
   best.evaluated = search.evaluated();

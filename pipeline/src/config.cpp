@@ -4,6 +4,7 @@
 #include "solepath/pipeline/config.hpp"
 
 #include "solepath/io/error.hpp"
+#include "solepath/io/message_text.hpp"
 #include "solepath/kinematics/rotation.hpp"
 
 #include <nlohmann/json.hpp>
@@ -148,6 +149,7 @@ void bind_job(Binder& b, JobConfig& c) {
     b.field("spin", c.frames.spin);
     b.field("lead_deg", c.frames.lead_deg);
     b.field("tilt_deg", c.frames.tilt_deg);
+    b.field("smooth_mm", c.frames.smooth_mm);
   });
   b.section("ik", [&] {
     b.field("max_step_deg", c.ik.max_step_deg);
@@ -242,20 +244,20 @@ class Reader final : public Binder {
   void field(const std::string& key, std::string& value) override {
     if (const Json* v = find(key)) {
       if (!v->is_string()) fail(key, "must be a string, not " + type_name(*v));
-      value = v->get<std::string>();
+      value = utf8_text(key, *v);
     }
   }
   void field(const std::string& key, std::vector<std::string>& value) override {
     if (const Json* v = find(key)) {
       if (v->is_string()) {  // a single name is a list of one
-        value = {v->get<std::string>()};
+        value = {utf8_text(key, *v)};
         return;
       }
       if (!v->is_array()) fail(key, "must be a list of strings, not " + type_name(*v));
       value.clear();
       for (const auto& item : *v) {
         if (!item.is_string()) fail(key, "must be a list of strings");
-        value.push_back(item.get<std::string>());
+        value.push_back(utf8_text(key, item));
       }
     }
   }
@@ -271,7 +273,7 @@ class Reader final : public Binder {
   void mode_or_list(const std::string& key, std::string& mode, std::vector<double>& list) override {
     if (const Json* v = find(key)) {
       if (v->is_string()) {
-        mode = v->get<std::string>();
+        mode = utf8_text(key, *v);
         list.clear();
       } else {
         list = numbers(key, *v, 6);
@@ -313,6 +315,13 @@ class Reader final : public Binder {
 
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
     throw ConfigError(origin_ + ": key '" + dotted(key) + "' " + problem);
+  }
+
+  /// A string value; YAML lets other bytes through, and the effective config (JSON) is UTF-8 only.
+  std::string utf8_text(const std::string& key, const Json& v) const {
+    const std::string& text = v.get_ref<const std::string&>();
+    if (!io::is_utf8(text)) fail(key, "is not valid UTF-8 text");
+    return text;
   }
 
   std::vector<double> numbers(const std::string& key, const Json& v, std::size_t expected) const {
@@ -472,8 +481,10 @@ Eigen::Isometry3d pose_from_xyzabc(const std::vector<double>& pose, const std::s
   return T;
 }
 
-JobConfig load_job(const std::optional<std::string>& job_file,
-                   const std::vector<std::string>& overrides) {
+namespace {
+
+JobConfig load_job_unchecked(const std::optional<std::string>& job_file,
+                             const std::vector<std::string>& overrides) {
   Json root = Json::object();
   std::string origin = "job";
   if (job_file) {
@@ -536,6 +547,19 @@ JobConfig load_job(const std::optional<std::string>& job_file,
   pose_from_xyzabc(config.tool.tcp, "tool.tcp");
   if (config.robot.empty()) throw ConfigError(origin + ": key 'robot' must not be empty");
   return config;
+}
+
+}  // namespace
+
+JobConfig load_job(const std::optional<std::string>& job_file,
+                   const std::vector<std::string>& overrides) {
+  try {
+    return load_job_unchecked(job_file, overrides);
+  } catch (const ConfigError& e) {
+    // Messages quote keys, values and YAML's own text, any of which may hold line breaks or
+    // bytes that are not UTF-8; the error policy's message is one line (and goes into report.json).
+    throw ConfigError(io::one_line(e.what()));
+  }
 }
 
 std::string effective_config_json(const JobConfig& config) {

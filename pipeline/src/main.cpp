@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <malloc.h>
+
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -49,6 +51,13 @@ int with_programs_guarded(const std::string& out, Command&& command) {
 int main(int argc, char** argv) {
   using namespace solepath::pipeline;
   install_interrupt_handlers();
+  // Buffers of several MB come and go stage by stage (the import's checks, the ray caster's
+  // copy, the sections); glibc would hand each back to the kernel and fault it in again, page by
+  // page, at the next one. Kept in the heap instead (mallopt(3): M_MMAP_THRESHOLD at its 32 MiB
+  // maximum, no trimming below 1 GiB): about 10 % less CPU on a 1M-triangle sole, peak memory
+  // up from 2.2 to 2.5 times the file (bench/run_scaling.sh).
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"solepath: shoe-sole meshes to robot gluing programs"};
   app.set_version_flag("--version", std::string("solepath ") + version());
   app.require_subcommand(1);

@@ -48,20 +48,28 @@ solepath_exe="$(find "$build" -maxdepth 2 -name solepath -type f -perm -u+x | he
 # ---- seed corpus: our own samples and what solepath writes ----------------------------------
 seeds="$build/seeds"
 if [ ! -d "$seeds" ]; then
+  # Made under a temporary name and renamed when complete, so a failed attempt is not reused.
+  final_seeds="$seeds"
+  seeds="$build/seeds.partial"
+  rm -rf "$seeds"
   mkdir -p "$seeds"/{config,robot,mesh,native,dump}
   work="$build/seed-work"
   mkdir -p "$work"
   # Meshes: a small procedural sole as binary STL, and the run's own PLY dumps; hand-written
   # ASCII STL, ASCII PLY, OBJ and OFF tetrahedra. The first byte of each seed selects the
   # reader (see each target), so seeds are written once per selector that fits them.
-  ASAN_OPTIONS=detect_leaks=0 "$solepath_exe" sample --shape classic --triangles 300 -o "$work/s.stl" >/dev/null
+  ASAN_OPTIONS=detect_leaks=0 "$solepath_exe" sample --shape classic --triangles 1000 -o "$work/s.stl" >/dev/null
   printf 'robot: paper2014\norient: {up: "+z", toe: "+x"}\nresample: {spacing_mm: 8}\nframes: {spin: fixed}\ncell: {part_pose: [300, 0, 200, 90, 0, 0]}\n' >"$work/job.yaml"
   ASAN_OPTIONS=detect_leaks=0 "$solepath_exe" run "$work/s.stl" -c "$work/job.yaml" -o "$work/out" --dump >/dev/null 2>&1 || true
   printf 'solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 100 0 0\nvertex 0 100 0\nendloop\nendfacet\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 0 100 0\nvertex 0 0 100\nendloop\nendfacet\nendsolid t\n' >"$work/t.stl"
   printf 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n100 0 0\n0 100 0\n0 0 100\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' >"$work/t.ply"
   printf 'v 0 0 0\nv 100 0 0\nv 0 100 0\nv 0 0 100\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' >"$work/t.obj"
   printf 'OFF\n4 4 0\n0 0 0\n100 0 0\n0 100 0\n0 0 100\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' >"$work/t.off"
-  seed() { { printf "\\x$(printf %02x "$2")"; cat "$3"; } >"$seeds/$1/$(basename "$3").$2"; }
+  # seed FOLDER SELECTOR FILE: the file's folder is part of the name (the golden jobs are all job.yaml).
+  seed() {
+    { printf "\\x$(printf %02x "$2")"; cat "$3"; } \
+      >"$seeds/$1/$(basename "$(dirname "$3")")-$(basename "$3").$2"
+  }
   # fuzz_native_readers: 0 = STL, 1 = PLY.
   for f in "$work/s.stl" "$work/t.stl"; do seed native 0 "$f"; done
   for f in "$work/t.ply" "$work/out/debug/01_import/mesh.ply"; do [ -f "$f" ] && seed native 1 "$f"; done
@@ -73,6 +81,41 @@ if [ ! -d "$seeds" ]; then
   done
   seed mesh 4 "$work/t.obj"; seed mesh 12 "$work/t.obj"
   seed mesh 5 "$work/t.off"; seed mesh 13 "$work/t.off"
+  # The same tetrahedron as GLB (glTF 2.0 binary: header, JSON chunk, BIN chunk) and as 3MF (a
+  # ZIP of the OPC parts and 3D/3dmodel.model), written by python3 when it is there.
+  if command -v python3 >/dev/null; then
+    python3 - "$work" <<'PY'
+import json, struct, sys, zipfile
+work = sys.argv[1]
+xyz = [(0, 0, 0), (100, 0, 0), (0, 100, 0), (0, 0, 100)]
+tris = [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)]
+binary = b"".join(struct.pack("<3f", *p) for p in xyz) + b"".join(struct.pack("<3H", *t) for t in tris)
+gltf = {"asset": {"version": "2.0"}, "buffers": [{"byteLength": len(binary)}],
+        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
+                        {"buffer": 0, "byteOffset": 48, "byteLength": 24}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                       "min": [0, 0, 0], "max": [100, 100, 100]},
+                      {"bufferView": 1, "componentType": 5123, "count": 12, "type": "SCALAR"}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+        "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}], "scene": 0}
+text = json.dumps(gltf).encode()
+text += b" " * (-len(text) % 4)
+chunks = struct.pack("<I4s", len(text), b"JSON") + text + struct.pack("<I4s", len(binary), b"BIN\0") + binary
+open(work + "/t.glb", "wb").write(struct.pack("<4sII", b"glTF", 2, 12 + len(chunks)) + chunks)
+model = ('<?xml version="1.0" encoding="UTF-8"?><model unit="millimeter" '
+         'xmlns="http://schemas.microsoft.com/3dmanufacturing/core/2015/02"><resources>'
+         '<object id="1" type="model"><mesh><vertices>'
+         + "".join('<vertex x="%g" y="%g" z="%g"/>' % p for p in xyz) + '</vertices><triangles>'
+         + "".join('<triangle v1="%d" v2="%d" v3="%d"/>' % t for t in tris)
+         + '</triangles></mesh></object></resources><build><item objectid="1"/></build></model>')
+with zipfile.ZipFile(work + "/t.3mf", "w") as z:
+    z.writestr("[Content_Types].xml", '<?xml version="1.0" encoding="UTF-8"?><Types xmlns="http://schemas.openxmlformats.org/package/2006/content-types"><Default Extension="rels" ContentType="application/vnd.openxmlformats-package.relationships+xml"/><Default Extension="model" ContentType="application/vnd.ms-package.3dmanufacturing-3dmodel+xml"/></Types>')
+    z.writestr("_rels/.rels", '<?xml version="1.0" encoding="UTF-8"?><Relationships xmlns="http://schemas.openxmlformats.org/package/2006/relationships"><Relationship Target="/3D/3dmodel.model" Id="rel0" Type="http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel"/></Relationships>')
+    z.writestr("3D/3dmodel.model", model)
+PY
+    seed mesh 6 "$work/t.glb"; seed mesh 14 "$work/t.glb"
+    seed mesh 7 "$work/t.3mf"; seed mesh 15 "$work/t.3mf"
+  fi
   # fuzz_config: 0 = YAML, 1 = JSON, 2 = --set lines.
   for f in "$root"/samples/*.yaml "$root"/tests/golden/*/job.yaml "$work/job.yaml"; do
     seed config 0 "$f"
@@ -89,6 +132,8 @@ if [ ! -d "$seeds" ]; then
   for f in "$work"/out/debug/04_resample/path.ply "$work"/out/debug/03_extract_rim/rim.ply; do
     [ -f "$f" ] && seed dump 1 "$f"
   done
+  mv "$seeds" "$final_seeds"
+  seeds="$final_seeds"
 fi
 
 # ---- runs ---------------------------------------------------------------------------------

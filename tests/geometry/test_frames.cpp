@@ -101,5 +101,32 @@ TEST(FramesSpin, NeighbouringFramesTurnByThePathsTurnOnly) {
   }
 }
 
+// smooth_mm: the tool axis is the normals' Gaussian average along the path. On the latitude
+// circle (radius rho seen from above) the average of the radial normals keeps the vertical part
+// and shrinks the horizontal one by the mean of cos(da) over the weights, which for a Gaussian of
+// sigma / rho in angle is exp(-(sigma / rho)^2 / 2): the axis leans by atan(tan(theta) * that).
+TEST(FramesSmoothing, ToolAxisIsTheNormalAveragedAlongThePath) {
+  const double theta = 0.5, sigma = 20;
+  const RimPath path = latitude_circle(360, theta);
+  const double rho = 200 * std::sin(theta);
+  const double expected = std::atan(std::tan(theta) * std::exp(-0.5 * (sigma / rho) * (sigma / rho)));
+  FramesOptions options;
+  options.spin = "tangent";
+  options.smooth_mm = sigma;
+  const ToolPath tools = make_frames(path, SoleFrame{}, options);
+  for (std::size_t i = 0; i < tools.T_part_tcp.size(); ++i) {
+    const Eigen::Vector3d z = tools.T_part_tcp[i].linear().col(2);
+    EXPECT_NEAR(std::acos(-z.z()), expected, 0.05 * pi / 180) << "pose " << i;
+    EXPECT_NEAR(z.dot(path.tangents[i]), 0, tol::unit_norm)
+        << "leans in the meridian plane only";
+  }
+  EXPECT_NEAR(tools.max_normal_error_deg, (theta - expected) * 180 / pi, 0.05);
+  options.smooth_mm = 0;
+  EXPECT_NEAR(make_frames(path, SoleFrame{}, options).max_normal_error_deg, 0, 1e-9);
+  options.method = "paper";
+  options.smooth_mm = 5;
+  EXPECT_THROW(options.validate(), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace solepath::geometry

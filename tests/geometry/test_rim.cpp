@@ -107,7 +107,7 @@ TEST_F(RimOnPrism, InsetLargerThanTheSoleFailsClearly) {
   }
 }
 
-TEST_F(RimOnPrism, ResampleIsEqualArcLengthFromTheHeelCounterClockwise) {
+TEST_F(RimOnPrism, ResampleIsEqualChordsFromTheHeelCounterClockwise) {
   const Rim rim = extract_rim(*caster, frame, {});
   ResampleOptions options;
   options.spacing_mm = 0;
@@ -131,8 +131,15 @@ TEST_F(RimOnPrism, ResampleIsEqualArcLengthFromTheHeelCounterClockwise) {
     EXPECT_NEAR(t.z(), 0, 1e-9);
     EXPECT_GT(t.dot(T_sole_mesh.linear() * (path.points[(i + 1) % 146] - path.points[i])), 0);
   }
-  EXPECT_LT((hi - lo) / lo, tol::spacing_rel);
-  EXPECT_NEAR(path.s[1] - path.s[0], path.length / 146, 1e-12);
+  // Equal chords (resample solves one chord that closes the loop): on a smooth top to the
+  // bisection's precision, far inside the 1 % the issue asks for.
+  EXPECT_LT((hi - lo) / lo, 1e-6);
+  // s: the arc position along the rim, from 0 at the start, increasing, once round. On a circle
+  // equal chords are equal arcs, so each step is a 146th of the length.
+  EXPECT_EQ(path.s[0], 0.0);
+  for (std::size_t i = 1; i < 146; ++i) {
+    EXPECT_NEAR(path.s[i] - path.s[i - 1], path.length / 146, 1e-3) << i;
+  }
 }
 
 TEST_F(RimOnPrism, SurfaceFramesStandOnTheSurface) {

@@ -68,10 +68,11 @@ struct RimRun {
   Rim rim;
 };
 
-RimRun run_rim(const TriMesh& mesh, const SoleFrame& frame, double spacing) {
+RimRun run_rim(const TriMesh& mesh, const SoleFrame& frame, double spacing,
+               const ExtractRimOptions& rim_options = {}) {
   const RayCaster caster(std::make_shared<const TriMesh>(mesh));
   RimRun run;
-  run.rim = extract_rim(caster, frame, {});
+  run.rim = extract_rim(caster, frame, rim_options);
   ResampleOptions options;
   options.spacing_mm = spacing;
   run.path = resample(run.rim, caster, frame, options);
@@ -105,6 +106,25 @@ TEST_P(RimAccuracy, PathOnTheTrueRimAt100kTriangles) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, RimAccuracy, ::testing::Values("paper", "classic", "flat", "wavy"));
+
+// method section: one plane section_depth_mm below the top. On the flat sample (a flat top, a
+// vertical wall) that plane's loop is the sole's outline, so the rim is the true one.
+TEST(RimAccuracy, SectionOfAFlatTopSoleGivesTheTrueRim) {
+  SampleOptions options;
+  options.shape = "flat";
+  options.triangles = 100000;
+  const SampleSole sole = make_sample_sole(options);
+  ExtractRimOptions section;
+  section.method = "section";
+  const RimRun run = run_rim(sole.mesh, own_frame(sole.mesh), 4, section);
+  EXPECT_EQ(run.rim.method, "section");
+  EXPECT_EQ(run.rim.section_loops.size(), 1u) << "one plane, one loop";
+  const Accuracy a = measure(run.path, sole.rim, Eigen::Isometry3d::Identity());
+  EXPECT_LT(a.max_distance_mm, tol::rim_accuracy_mm);
+  EXPECT_LT(a.max_normal_error_deg, tol::rim_normal_deg);
+  EXPECT_LT(a.max_gap_mm, 4.0 + tol::rim_accuracy_mm);
+  EXPECT_NEAR(run.rim.length_mm, sole.rim.length, tol::rim_length_mm);
+}
 
 TEST(RimAccuracy, SameRimWhenTheFileIsMovedRotatedAndItsFacesMixed) {
   SampleOptions options;

@@ -25,6 +25,20 @@ TEST(Sha256, KnownVectors) {
             "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
   EXPECT_EQ(sha256_hex(std::string(1000000, 'a')),
             "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  // The portable code, whichever path sha256_hex takes on this CPU.
+  EXPECT_EQ(sha256_hex_portable("abc"),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256_hex_portable(std::string(1000000, 'a')),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST(Sha256, CpuAndPortablePathsAgreeOnEveryPaddingCase) {
+  // Lengths 0..200 cross every tail case (one or two padding blocks, several full blocks).
+  std::string text;
+  for (int n = 0; n <= 200; ++n) {
+    EXPECT_EQ(sha256_hex(text), sha256_hex_portable(text)) << "length " << n;
+    text.push_back(static_cast<char>((n * 131 + 7) & 0xFF));
+  }
 }
 
 TEST(FormatNumber, ShortestRoundTripLocaleFree) {

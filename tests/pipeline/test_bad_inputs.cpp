@@ -325,6 +325,9 @@ std::vector<Case> make_corpus(const fs::path& dir) {
                    "config: ", {"no_such_job.yaml"}});
   cases.push_back({"inset_larger_than_the_sole", base + " --set extract_rim.inset_mm=200", 4,
                    "extract_rim: ", {"inset_mm", "200"}});
+  // extract_rim.method boundary is for open patches; the corpus's sole is closed.
+  cases.push_back({"boundary_of_a_closed_mesh", base + " --set extract_rim.method=boundary", 4,
+                   "extract_rim: ", {"no boundary loop", "closed mesh", "outline"}});
 
   // -- robot files ---------------------------------------------------------------------------
   write(dir / "limits.yaml", robot_yaml("[-170, 130, -150, -185, -120, -350]"));  // j2: 130 > 120
@@ -395,7 +398,7 @@ TEST_F(BadInputs, StoredRegressionInputs) {
   int count = 0;
   for (const std::string& line : lines_of(manifest)) {
     if (line.empty() || line[0] == '#') continue;
-    // file | role (mesh, job, robot) | exit code | prefix | words separated by ';'
+    // file | role (mesh, mesh_assimp, job, robot) | exit code | prefix | words separated by ';'
     std::vector<std::string> fields;
     std::istringstream row(line);
     for (std::string field; std::getline(row, field, '|');) {
@@ -409,6 +412,7 @@ TEST_F(BadInputs, StoredRegressionInputs) {
     Case c;
     c.name = "regression_" + std::to_string(count++);
     if (fields[1] == "mesh") c.args = "run " + file + job;
+    else if (fields[1] == "mesh_assimp") c.args = "run " + file + job + " --set import.reader=assimp";
     else if (fields[1] == "job") c.args = "run " + sole + " -c " + file;
     else if (fields[1] == "robot") c.args = "run " + sole + job + " --robot " + file;
     else FAIL() << "unknown role '" << fields[1] << "' in: " << line;

@@ -8,6 +8,7 @@
 #include "solepath/io/writers.hpp"
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -17,6 +18,16 @@ namespace solepath::test {
 namespace {
 
 std::uint64_t bits(double value) { return std::bit_cast<std::uint64_t>(value); }
+
+/// parse_ply_data's error message for `bytes`, or "no error".
+std::string ply_error(const std::string& bytes) {
+  try {
+    io::parse_ply_data(bytes, "bad.ply");
+  } catch (const io::FileError& e) {
+    return e.what();
+  }
+  return "no error";
+}
 
 TEST(DumpReaders, CsvNumbersReadBackBitForBit) {
   std::mt19937_64 random(20260101);
@@ -125,23 +136,48 @@ TEST(DumpReaders, PlyOtherTypesPolygonsAndErrors) {
   EXPECT_EQ(data.triangles[1], Eigen::Vector3i(0, 2, 3));
   EXPECT_EQ(data.points[2], Eigen::Vector3d(1, 1, 0));
 
-  auto message = [](const std::string& bytes) {
-    try {
-      io::parse_ply_data(bytes, "bad.ply");
-    } catch (const io::FileError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(message(ply.substr(0, ply.size() - 3)).find("truncated"), std::string::npos);
-  EXPECT_NE(message("ply\nformat ascii 1.0\nelement vertex 0\nend_header\n").find("ascii"), std::string::npos);
-  EXPECT_NE(message("solid x\n").find("not a PLY"), std::string::npos);
+  EXPECT_NE(ply_error(ply.substr(0, ply.size() - 3)).find("truncated"), std::string::npos);
+  EXPECT_NE(ply_error("ply\nformat ascii 1.0\nelement vertex 0\nend_header\n").find("ascii"), std::string::npos);
+  EXPECT_NE(ply_error("solid x\n").find("not a PLY"), std::string::npos);
   std::string out_of_range = ply;
   const std::uint32_t bad = 9;
   std::memcpy(out_of_range.data() + out_of_range.size() - 4, &bad, 4);
-  EXPECT_NE(message(out_of_range).find("does not exist"), std::string::npos);
+  EXPECT_NE(ply_error(out_of_range).find("does not exist"), std::string::npos);
   EXPECT_THROW(io::read_ply_data("/no/such/file.ply"), io::FileError);
   EXPECT_THROW(io::read_csv("/no/such/file.csv"), io::FileError);
+}
+
+/// Inputs from fuzz_dump_readers (docs/safety.md, "Fuzzing") that once hung the reader or, under
+/// UBSan, converted an out-of-range double to int.
+TEST(DumpReaders, PlyFuzzFindings) {
+  // 2^64 - 1 elements without properties hold no bytes: nothing to read, and no endless loop.
+  const io::PlyData empty = io::parse_ply_data(
+      "ply\nformat binary_little_endian 1.0\nelement junk 18446744073709551615\nend_header\n",
+      "junk.ply");
+  EXPECT_TRUE(empty.points.empty());
+  EXPECT_TRUE(empty.triangles.empty());
+
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+      "property double z\nelement face 1\nproperty list CT double vertex_indices\nend_header\n";
+  auto face = [&](const std::string& count_type, const std::string& count, double last_index) {
+    std::string ply = header;
+    ply.replace(ply.find("CT"), 2, count_type);
+    const double xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    ply.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
+    ply += count;
+    const double indices[3] = {0, 1, last_index};
+    ply.append(reinterpret_cast<const char*>(indices), sizeof indices);
+    return ply;
+  };
+  EXPECT_EQ(io::parse_ply_data(face("uchar", "\x03", 2), "ok.ply").triangles.size(), 1u);
+  EXPECT_NE(ply_error(face("uchar", "\x03", 1e300)).find("does not exist"), std::string::npos);
+  EXPECT_NE(ply_error(face("uchar", "\x03", -1e300)).find("does not exist"), std::string::npos);
+  EXPECT_NE(ply_error(face("uchar", "\x03", std::nan(""))).find("does not exist"), std::string::npos);
+  const float nan_count = std::nanf("");
+  EXPECT_NE(ply_error(face("float", std::string(reinterpret_cast<const char*>(&nan_count), 4), 2))
+                .find("bad list length"),
+            std::string::npos);
 }
 
 }  // namespace

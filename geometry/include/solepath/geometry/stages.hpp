@@ -52,7 +52,7 @@ struct OrientEvidence {
 OrientEvidence orient_evidence(const TriMesh& mesh, const SoleFrame& frame);
 
 struct ExtractRimOptions {
-  std::string method = "outline";     ///< outline | section (boundary: not implemented yet)
+  std::string method = "outline";     ///< outline | section | boundary
   double inset_mm = 5;                ///< glue margin inside the outline
   double outline_depth_mm = 30;       ///< outline: sections down to this depth below the top
   double section_step_mm = 2;         ///< outline: spacing of those sections
@@ -67,7 +67,8 @@ struct ExtractRimOptions {
 /// outline: the 2D union of every closed section loop (CGAL slicer, one AABB tree) in the band
 /// from the sole's highest point (+z, the bonding surface) down to outline_depth_mm, so an upper
 /// that overhangs the outsole higher up, or a toe and heel at different heights, do not matter.
-/// section: the loops of one plane section_depth_mm below the top.
+/// section: the loops of one plane section_depth_mm below the top. boundary: the longest closed
+/// boundary loop of the welded mesh (an open scanned patch), seen along z.
 /// The outline is inset by the straight skeleton (CGAL) and draped by casting rays along -z of
 /// the sole frame (Embree), keeping the first hit and the neighbourhood-averaged normal.
 Rim extract_rim(const RayCaster& caster, const SoleFrame& frame, const ExtractRimOptions& options);
@@ -96,10 +97,12 @@ struct FramesOptions {
   double lead_deg = 0;             ///< tilt forward along the travel
   double tilt_deg = 0;             ///< tilt toward the left of the travel seen from above
   double standoff_mm = 0;          ///< TCP this far out along the normal (config: tool.standoff_mm)
+  double smooth_mm = 0;            ///< surface: tool axis = normals averaged along the path (Gaussian sigma, mm); 0 = none
   void validate() const;
 };
 
-/// Tool poses in the part (= sole) frame. surface: tool z = -normal, x along the tangent projected
+/// Tool poses in the part (= sole) frame. surface: tool z = -normal (averaged along the path over
+/// smooth_mm when set), x along the tangent projected
 /// onto the tangent plane (spin "tangent") or the sole's +x projected (spin "fixed"), y = z x x.
 /// paper: the seed paper's three-point method with its errata fixed (PAPER.md), tangent on y.
 ToolPath make_frames(const RimPath& path, const SoleFrame& frame, const FramesOptions& options);

@@ -24,8 +24,8 @@ CONTROL_CODE	= 00000000 00000000;
    5:  !f29767e35fc10b4b13eb79c7507e57a2 ;
    6:  !8f7dabddce2b755f425b58db24df2bbb ;
    7:  !config hash: ;
-   8:  !14e8ffdf522d9658aa74e564ec992c1d ;
-   9:  !98de36bae37f071921e4b3451aa0b2cd ;
+   8:  !0bf10e52abb0d09467e0c4cb73d564ba ;
+   9:  !27801e90d45f06f2311e5a8ae5d72828 ;
   10:  !robot: paper2014 (no vendor, ;
   11:  !parameters unverified) ;
   12:  !rows: 181 Cartesian moves, one ;
@@ -237,1093 +237,1093 @@ CONTROL_CODE	= 00000000 00000000;
 P[1]{
    GP1:
 	UF : 1, UT : 1,
-	J1=  -15.8039 deg,	J2=  -27.3654 deg,	J3=   59.1223 deg,
-	J4=    0.1058 deg,	J5=   55.7566 deg,	J6=   74.1510 deg
+	J1=  -15.7955 deg,	J2=  -27.3723 deg,	J3=   59.1261 deg,
+	J4=    0.1056 deg,	J5=   55.7523 deg,	J6=   74.1595 deg
 };
 P[2]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -79.130  mm,	Y =    19.340  mm,	Z =    29.270  mm,
-	W =  177.5834 deg,	P =    0.5923 deg,	R =   -0.0250 deg
+	X =   -79.090  mm,	Y =    19.327  mm,	Z =    29.270  mm,
+	W =  177.5763 deg,	P =    0.5941 deg,	R =   -0.0251 deg
 };
 P[3]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -79.440  mm,	Y =    18.075  mm,	Z =    -0.702  mm,
-	W =  177.5834 deg,	P =    0.5923 deg,	R =   -0.0250 deg
+	X =   -79.401  mm,	Y =    18.058  mm,	Z =    -0.702  mm,
+	W =  177.5763 deg,	P =    0.5941 deg,	R =   -0.0251 deg
 };
 P[4]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -83.107  mm,	Y =    19.637  mm,	Z =    -0.735  mm,
-	W =  177.5308 deg,	P =    0.4708 deg,	R =   -0.0203 deg
+	X =   -83.066  mm,	Y =    19.620  mm,	Z =    -0.734  mm,
+	W =  177.5227 deg,	P =    0.4740 deg,	R =   -0.0205 deg
 };
 P[5]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -86.796  mm,	Y =    21.143  mm,	Z =    -0.774  mm,
-	W =  177.4969 deg,	P =    0.3733 deg,	R =   -0.0163 deg
+	X =   -86.754  mm,	Y =    21.127  mm,	Z =    -0.773  mm,
+	W =  177.4879 deg,	P =    0.3759 deg,	R =   -0.0165 deg
 };
 P[6]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -90.531  mm,	Y =    22.531  mm,	Z =    -0.813  mm,
-	W =  177.4794 deg,	P =    0.2941 deg,	R =   -0.0129 deg
+	X =   -90.488  mm,	Y =    22.516  mm,	Z =    -0.813  mm,
+	W =  177.4709 deg,	P =    0.2957 deg,	R =   -0.0131 deg
 };
 P[7]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -94.336  mm,	Y =    23.716  mm,	Z =    -0.848  mm,
-	W =  177.4748 deg,	P =    0.2308 deg,	R =   -0.0102 deg
+	X =   -94.290  mm,	Y =    23.704  mm,	Z =    -0.848  mm,
+	W =  177.4679 deg,	P =    0.2303 deg,	R =   -0.0102 deg
 };
 P[8]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -98.226  mm,	Y =    24.573  mm,	Z =    -0.872  mm,
-	W =  177.4774 deg,	P =    0.1801 deg,	R =   -0.0079 deg
+	X =   -98.180  mm,	Y =    24.566  mm,	Z =    -0.872  mm,
+	W =  177.4700 deg,	P =    0.1782 deg,	R =   -0.0079 deg
 };
 P[9]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -102.190  mm,	Y =    24.924  mm,	Z =    -0.877  mm,
-	W =  177.4798 deg,	P =    0.1395 deg,	R =   -0.0061 deg
+	X =  -102.148  mm,	Y =    24.924  mm,	Z =    -0.877  mm,
+	W =  177.4713 deg,	P =    0.1387 deg,	R =   -0.0061 deg
 };
 P[10]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -106.148  mm,	Y =    24.549  mm,	Z =    -0.852  mm,
-	W =  177.4772 deg,	P =    0.1082 deg,	R =   -0.0048 deg
+	X =  -106.115  mm,	Y =    24.556  mm,	Z =    -0.852  mm,
+	W =  177.4697 deg,	P =    0.1084 deg,	R =   -0.0048 deg
 };
 P[11]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -109.898  mm,	Y =    23.240  mm,	Z =    -0.787  mm,
-	W =  177.4755 deg,	P =    0.0852 deg,	R =   -0.0038 deg
+	X =  -109.878  mm,	Y =    23.250  mm,	Z =    -0.788  mm,
+	W =  177.4690 deg,	P =    0.0864 deg,	R =   -0.0038 deg
 };
 P[12]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -113.227  mm,	Y =    21.070  mm,	Z =    -0.687  mm,
-	W =  177.4971 deg,	P =    0.0685 deg,	R =   -0.0030 deg
+	X =  -113.216  mm,	Y =    21.078  mm,	Z =    -0.688  mm,
+	W =  177.4894 deg,	P =    0.0702 deg,	R =   -0.0031 deg
 };
 P[13]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -116.065  mm,	Y =    18.283  mm,	Z =    -0.564  mm,
-	W =  177.5766 deg,	P =    0.0565 deg,	R =   -0.0024 deg
+	X =  -116.059  mm,	Y =    18.290  mm,	Z =    -0.564  mm,
+	W =  177.5727 deg,	P =    0.0590 deg,	R =   -0.0025 deg
 };
 P[14]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -118.419  mm,	Y =    15.074  mm,	Z =    -0.430  mm,
-	W =  177.7405 deg,	P =    0.0487 deg,	R =   -0.0019 deg
+	X =  -118.416  mm,	Y =    15.080  mm,	Z =    -0.430  mm,
+	W =  177.7429 deg,	P =    0.0498 deg,	R =   -0.0020 deg
 };
 P[15]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -120.364  mm,	Y =    11.601  mm,	Z =    -0.298  mm,
-	W =  178.0043 deg,	P =    0.0437 deg,	R =   -0.0015 deg
+	X =  -120.362  mm,	Y =    11.606  mm,	Z =    -0.298  mm,
+	W =  178.0079 deg,	P =    0.0417 deg,	R =   -0.0015 deg
 };
 P[16]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -121.930  mm,	Y =     7.941  mm,	Z =    -0.181  mm,
-	W =  178.3735 deg,	P =    0.0382 deg,	R =   -0.0011 deg
+	X =  -121.928  mm,	Y =     7.945  mm,	Z =    -0.181  mm,
+	W =  178.3687 deg,	P =    0.0377 deg,	R =   -0.0011 deg
 };
 P[17]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -123.119  mm,	Y =     4.141  mm,	Z =    -0.087  mm,
-	W =  178.8454 deg,	P =    0.0353 deg,	R =   -0.0007 deg
+	X =  -123.118  mm,	Y =     4.144  mm,	Z =    -0.087  mm,
+	W =  178.8144 deg,	P =    0.0380 deg,	R =   -0.0008 deg
 };
 P[18]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -123.901  mm,	Y =     0.236  mm,	Z =    -0.025  mm,
-	W =  179.3961 deg,	P =    0.0328 deg,	R =   -0.0003 deg
+	X =  -123.901  mm,	Y =     0.238  mm,	Z =    -0.025  mm,
+	W =  179.3680 deg,	P =    0.0365 deg,	R =   -0.0004 deg
 };
 P[19]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
 	X =  -124.202  mm,	Y =    -3.734  mm,	Z =    -0.003  mm,
-	W =  179.9921 deg,	P =    0.0355 deg,	R =    0.0000 deg
+	W =  179.9822 deg,	P =    0.0408 deg,	R =    0.0000 deg
 };
 P[20]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -123.863  mm,	Y =    -7.699  mm,	Z =    -0.023  mm,
-	W = -179.4171 deg,	P =    0.0356 deg,	R =    0.0004 deg
+	X =  -123.862  mm,	Y =    -7.704  mm,	Z =    -0.023  mm,
+	W = -179.4186 deg,	P =    0.0375 deg,	R =    0.0004 deg
 };
 P[21]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -122.745  mm,	Y =   -11.513  mm,	Z =    -0.081  mm,
-	W = -178.8789 deg,	P =    0.0357 deg,	R =    0.0007 deg
+	X =  -122.740  mm,	Y =   -11.526  mm,	Z =    -0.082  mm,
+	W = -178.8680 deg,	P =    0.0297 deg,	R =    0.0006 deg
 };
 P[22]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -120.792  mm,	Y =   -14.974  mm,	Z =    -0.165  mm,
-	W = -178.4424 deg,	P =    0.0433 deg,	R =    0.0012 deg
+	X =  -120.777  mm,	Y =   -14.992  mm,	Z =    -0.165  mm,
+	W = -178.4188 deg,	P =    0.0391 deg,	R =    0.0011 deg
 };
 P[23]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -118.129  mm,	Y =   -17.928  mm,	Z =    -0.256  mm,
-	W = -178.1216 deg,	P =    0.0512 deg,	R =    0.0017 deg
+	X =  -118.108  mm,	Y =   -17.948  mm,	Z =    -0.257  mm,
+	W = -178.1052 deg,	P =    0.0472 deg,	R =    0.0016 deg
 };
 P[24]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -115.018  mm,	Y =   -20.410  mm,	Z =    -0.345  mm,
-	W = -177.9026 deg,	P =    0.0617 deg,	R =    0.0023 deg
+	X =  -114.992  mm,	Y =   -20.429  mm,	Z =    -0.346  mm,
+	W = -177.8948 deg,	P =    0.0631 deg,	R =    0.0023 deg
 };
 P[25]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -111.622  mm,	Y =   -22.489  mm,	Z =    -0.429  mm,
-	W = -177.7528 deg,	P =    0.0760 deg,	R =    0.0030 deg
+	X =  -111.592  mm,	Y =   -22.505  mm,	Z =    -0.429  mm,
+	W = -177.7464 deg,	P =    0.0807 deg,	R =    0.0032 deg
 };
 P[26]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -108.041  mm,	Y =   -24.234  mm,	Z =    -0.504  mm,
-	W = -177.6510 deg,	P =    0.0971 deg,	R =    0.0040 deg
+	X =  -108.011  mm,	Y =   -24.248  mm,	Z =    -0.505  mm,
+	W = -177.6445 deg,	P =    0.0982 deg,	R =    0.0040 deg
 };
 P[27]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -104.338  mm,	Y =   -25.704  mm,	Z =    -0.573  mm,
-	W = -177.5855 deg,	P =    0.1226 deg,	R =    0.0052 deg
+	X =  -104.307  mm,	Y =   -25.715  mm,	Z =    -0.573  mm,
+	W = -177.5809 deg,	P =    0.1183 deg,	R =    0.0050 deg
 };
 P[28]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -100.552  mm,	Y =   -26.943  mm,	Z =    -0.635  mm,
-	W = -177.5416 deg,	P =    0.1546 deg,	R =    0.0066 deg
+	X =  -100.521  mm,	Y =   -26.953  mm,	Z =    -0.635  mm,
+	W = -177.5340 deg,	P =    0.1523 deg,	R =    0.0066 deg
 };
 P[29]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -96.707  mm,	Y =   -27.990  mm,	Z =    -0.692  mm,
-	W = -177.5131 deg,	P =    0.1982 deg,	R =    0.0086 deg
+	X =   -96.677  mm,	Y =   -27.997  mm,	Z =    -0.692  mm,
+	W = -177.5054 deg,	P =    0.1972 deg,	R =    0.0086 deg
 };
 P[30]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -92.822  mm,	Y =   -28.876  mm,	Z =    -0.746  mm,
-	W = -177.4952 deg,	P =    0.2542 deg,	R =    0.0111 deg
+	X =   -92.793  mm,	Y =   -28.882  mm,	Z =    -0.746  mm,
+	W = -177.4876 deg,	P =    0.2539 deg,	R =    0.0111 deg
 };
 P[31]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -88.909  mm,	Y =   -29.630  mm,	Z =    -0.799  mm,
-	W = -177.4842 deg,	P =    0.3262 deg,	R =    0.0143 deg
+	X =   -88.881  mm,	Y =   -29.635  mm,	Z =    -0.799  mm,
+	W = -177.4773 deg,	P =    0.3244 deg,	R =    0.0143 deg
 };
 P[32]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -84.978  mm,	Y =   -30.279  mm,	Z =    -0.853  mm,
-	W = -177.4779 deg,	P =    0.4186 deg,	R =    0.0184 deg
+	X =   -84.950  mm,	Y =   -30.283  mm,	Z =    -0.853  mm,
+	W = -177.4725 deg,	P =    0.4142 deg,	R =    0.0183 deg
 };
 P[33]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -81.033  mm,	Y =   -30.844  mm,	Z =    -0.910  mm,
-	W = -177.4751 deg,	P =    0.5372 deg,	R =    0.0237 deg
+	X =   -81.007  mm,	Y =   -30.848  mm,	Z =    -0.911  mm,
+	W = -177.4706 deg,	P =    0.5322 deg,	R =    0.0235 deg
 };
 P[34]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -77.081  mm,	Y =   -31.349  mm,	Z =    -0.975  mm,
-	W = -177.4742 deg,	P =    0.6880 deg,	R =    0.0303 deg
+	X =   -77.055  mm,	Y =   -31.352  mm,	Z =    -0.975  mm,
+	W = -177.4698 deg,	P =    0.6855 deg,	R =    0.0303 deg
 };
 P[35]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -73.123  mm,	Y =   -31.807  mm,	Z =    -1.049  mm,
-	W = -177.4755 deg,	P =    0.8793 deg,	R =    0.0388 deg
+	X =   -73.099  mm,	Y =   -31.810  mm,	Z =    -1.049  mm,
+	W = -177.4670 deg,	P =    0.8783 deg,	R =    0.0389 deg
 };
 P[36]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -69.162  mm,	Y =   -32.242  mm,	Z =    -1.137  mm,
-	W = -177.4772 deg,	P =    1.1207 deg,	R =    0.0494 deg
+	X =   -69.139  mm,	Y =   -32.244  mm,	Z =    -1.137  mm,
+	W = -177.4635 deg,	P =    1.1216 deg,	R =    0.0497 deg
 };
 P[37]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -65.201  mm,	Y =   -32.665  mm,	Z =    -1.243  mm,
-	W = -177.4815 deg,	P =    1.4246 deg,	R =    0.0627 deg
+	X =   -65.179  mm,	Y =   -32.667  mm,	Z =    -1.244  mm,
+	W = -177.4653 deg,	P =    1.4313 deg,	R =    0.0634 deg
 };
 P[38]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -61.240  mm,	Y =   -33.085  mm,	Z =    -1.373  mm,
-	W = -177.4853 deg,	P =    1.8046 deg,	R =    0.0792 deg
+	X =   -61.220  mm,	Y =   -33.087  mm,	Z =    -1.374  mm,
+	W = -177.4723 deg,	P =    1.8107 deg,	R =    0.0799 deg
 };
 P[39]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -57.281  mm,	Y =   -33.514  mm,	Z =    -1.532  mm,
-	W = -177.4890 deg,	P =    2.2737 deg,	R =    0.0997 deg
+	X =   -57.262  mm,	Y =   -33.516  mm,	Z =    -1.533  mm,
+	W = -177.4872 deg,	P =    2.2667 deg,	R =    0.0994 deg
 };
 P[40]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -53.325  mm,	Y =   -33.956  mm,	Z =    -1.727  mm,
-	W = -177.4943 deg,	P =    2.8446 deg,	R =    0.1244 deg
+	X =   -53.307  mm,	Y =   -33.958  mm,	Z =    -1.728  mm,
+	W = -177.5020 deg,	P =    2.8209 deg,	R =    0.1230 deg
 };
 P[41]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -49.374  mm,	Y =   -34.424  mm,	Z =    -1.966  mm,
-	W = -177.5024 deg,	P =    3.5268 deg,	R =    0.1537 deg
+	X =   -49.358  mm,	Y =   -34.426  mm,	Z =    -1.967  mm,
+	W = -177.5193 deg,	P =    3.4983 deg,	R =    0.1515 deg
 };
 P[42]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -45.431  mm,	Y =   -34.918  mm,	Z =    -2.257  mm,
-	W = -177.5107 deg,	P =    4.3211 deg,	R =    0.1877 deg
+	X =   -45.416  mm,	Y =   -34.920  mm,	Z =    -2.258  mm,
+	W = -177.5307 deg,	P =    4.2952 deg,	R =    0.1851 deg
 };
 P[43]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -41.495  mm,	Y =   -35.435  mm,	Z =    -2.606  mm,
-	W = -177.5206 deg,	P =    5.2233 deg,	R =    0.2259 deg
+	X =   -41.481  mm,	Y =   -35.437  mm,	Z =    -2.607  mm,
+	W = -177.5281 deg,	P =    5.1955 deg,	R =    0.2240 deg
 };
 P[44]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -37.569  mm,	Y =   -35.983  mm,	Z =    -3.023  mm,
-	W = -177.5305 deg,	P =    6.2089 deg,	R =    0.2672 deg
+	X =   -37.557  mm,	Y =   -35.985  mm,	Z =    -3.024  mm,
+	W = -177.5167 deg,	P =    6.2006 deg,	R =    0.2684 deg
 };
 P[45]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -33.656  mm,	Y =   -36.555  mm,	Z =    -3.511  mm,
-	W = -177.5471 deg,	P =    7.2488 deg,	R =    0.3097 deg
+	X =   -33.644  mm,	Y =   -36.557  mm,	Z =    -3.512  mm,
+	W = -177.5179 deg,	P =    7.2732 deg,	R =    0.3144 deg
 };
 P[46]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -29.756  mm,	Y =   -37.154  mm,	Z =    -4.070  mm,
-	W = -177.5578 deg,	P =    8.2857 deg,	R =    0.3521 deg
+	X =   -29.746  mm,	Y =   -37.155  mm,	Z =    -4.072  mm,
+	W = -177.5410 deg,	P =    8.3107 deg,	R =    0.3556 deg
 };
 P[47]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -25.869  mm,	Y =   -37.770  mm,	Z =    -4.698  mm,
-	W = -177.5688 deg,	P =    9.2471 deg,	R =    0.3909 deg
+	X =   -25.860  mm,	Y =   -37.772  mm,	Z =    -4.700  mm,
+	W = -177.5734 deg,	P =    9.2503 deg,	R =    0.3903 deg
 };
 P[48]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -21.994  mm,	Y =   -38.397  mm,	Z =    -5.386  mm,
-	W = -177.5875 deg,	P =   10.0472 deg,	R =    0.4211 deg
+	X =   -21.986  mm,	Y =   -38.398  mm,	Z =    -5.387  mm,
+	W = -177.5997 deg,	P =   10.0429 deg,	R =    0.4188 deg
 };
 P[49]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -18.129  mm,	Y =   -39.035  mm,	Z =    -6.119  mm,
-	W = -177.6126 deg,	P =   10.6109 deg,	R =    0.4399 deg
+	X =   -18.122  mm,	Y =   -39.036  mm,	Z =    -6.121  mm,
+	W = -177.6125 deg,	P =   10.6321 deg,	R =    0.4408 deg
 };
 P[50]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -14.270  mm,	Y =   -39.674  mm,	Z =    -6.883  mm,
-	W = -177.6409 deg,	P =   10.8805 deg,	R =    0.4456 deg
+	X =   -14.265  mm,	Y =   -39.674  mm,	Z =    -6.884  mm,
+	W = -177.6245 deg,	P =   10.9087 deg,	R =    0.4498 deg
 };
 P[51]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -10.411  mm,	Y =   -40.307  mm,	Z =    -7.653  mm,
-	W = -177.6707 deg,	P =   10.8331 deg,	R =    0.4380 deg
+	X =   -10.408  mm,	Y =   -40.308  mm,	Z =    -7.654  mm,
+	W = -177.6647 deg,	P =   10.8553 deg,	R =    0.4400 deg
 };
 P[52]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    -6.548  mm,	Y =   -40.929  mm,	Z =    -8.409  mm,
-	W = -177.7064 deg,	P =   10.4717 deg,	R =    0.4171 deg
+	X =    -6.546  mm,	Y =   -40.930  mm,	Z =    -8.409  mm,
+	W = -177.7099 deg,	P =   10.4853 deg,	R =    0.4170 deg
 };
 P[53]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    -2.676  mm,	Y =   -41.535  mm,	Z =    -9.129  mm,
-	W = -177.7416 deg,	P =    9.8293 deg,	R =    0.3857 deg
+	X =    -2.674  mm,	Y =   -41.535  mm,	Z =    -9.129  mm,
+	W = -177.7416 deg,	P =    9.8380 deg,	R =    0.3861 deg
 };
 P[54]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
 	X =     1.211  mm,	Y =   -42.108  mm,	Z =    -9.797  mm,
-	W = -177.7741 deg,	P =    8.9655 deg,	R =    0.3471 deg
+	W = -177.7752 deg,	P =    8.9706 deg,	R =    0.3471 deg
 };
 P[55]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     5.114  mm,	Y =   -42.642  mm,	Z =   -10.400  mm,
-	W = -177.8083 deg,	P =    7.9705 deg,	R =    0.3041 deg
+	X =     5.113  mm,	Y =   -42.642  mm,	Z =   -10.400  mm,
+	W = -177.7950 deg,	P =    7.9919 deg,	R =    0.3067 deg
 };
 P[56]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     9.034  mm,	Y =   -43.127  mm,	Z =   -10.933  mm,
-	W = -177.8461 deg,	P =    6.9193 deg,	R =    0.2596 deg
+	X =     9.032  mm,	Y =   -43.127  mm,	Z =   -10.932  mm,
+	W = -177.8225 deg,	P =    6.9345 deg,	R =    0.2630 deg
 };
 P[57]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    12.970  mm,	Y =   -43.552  mm,	Z =   -11.391  mm,
-	W = -177.8746 deg,	P =    5.8840 deg,	R =    0.2180 deg
+	X =    12.966  mm,	Y =   -43.552  mm,	Z =   -11.391  mm,
+	W = -177.8720 deg,	P =    5.8947 deg,	R =    0.2186 deg
 };
 P[58]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    16.920  mm,	Y =   -43.907  mm,	Z =   -11.777  mm,
-	W = -177.8992 deg,	P =    4.9116 deg,	R =    0.1799 deg
+	X =    16.915  mm,	Y =   -43.907  mm,	Z =   -11.777  mm,
+	W = -177.9044 deg,	P =    4.9015 deg,	R =    0.1791 deg
 };
 P[59]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    20.883  mm,	Y =   -44.182  mm,	Z =   -12.096  mm,
-	W = -177.9165 deg,	P =    4.0328 deg,	R =    0.1466 deg
+	X =    20.877  mm,	Y =   -44.181  mm,	Z =   -12.095  mm,
+	W = -177.9301 deg,	P =    4.0090 deg,	R =    0.1448 deg
 };
 P[60]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    24.855  mm,	Y =   -44.366  mm,	Z =   -12.354  mm,
-	W = -177.9314 deg,	P =    3.2620 deg,	R =    0.1178 deg
+	X =    24.849  mm,	Y =   -44.366  mm,	Z =   -12.354  mm,
+	W = -177.9392 deg,	P =    3.2338 deg,	R =    0.1163 deg
 };
 P[61]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    28.834  mm,	Y =   -44.453  mm,	Z =   -12.560  mm,
-	W = -177.9394 deg,	P =    2.6019 deg,	R =    0.0936 deg
+	X =    28.826  mm,	Y =   -44.453  mm,	Z =   -12.559  mm,
+	W = -177.9372 deg,	P =    2.5912 deg,	R =    0.0933 deg
 };
 P[62]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    32.816  mm,	Y =   -44.433  mm,	Z =   -12.720  mm,
-	W = -177.9382 deg,	P =    2.0409 deg,	R =    0.0735 deg
+	X =    32.807  mm,	Y =   -44.434  mm,	Z =   -12.719  mm,
+	W = -177.9405 deg,	P =    2.0413 deg,	R =    0.0734 deg
 };
 P[63]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    36.797  mm,	Y =   -44.303  mm,	Z =   -12.840  mm,
-	W = -177.9284 deg,	P =    1.5674 deg,	R =    0.0567 deg
+	X =    36.787  mm,	Y =   -44.303  mm,	Z =   -12.840  mm,
+	W = -177.9282 deg,	P =    1.5722 deg,	R =    0.0569 deg
 };
 P[64]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    40.774  mm,	Y =   -44.057  mm,	Z =   -12.926  mm,
-	W = -177.9141 deg,	P =    1.1619 deg,	R =    0.0423 deg
+	X =    40.763  mm,	Y =   -44.058  mm,	Z =   -12.925  mm,
+	W = -177.9087 deg,	P =    1.1639 deg,	R =    0.0425 deg
 };
 P[65]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    44.742  mm,	Y =   -43.695  mm,	Z =   -12.980  mm,
-	W = -177.8941 deg,	P =    0.8013 deg,	R =    0.0295 deg
+	X =    44.730  mm,	Y =   -43.696  mm,	Z =   -12.980  mm,
+	W = -177.8924 deg,	P =    0.7973 deg,	R =    0.0293 deg
 };
 P[66]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    48.698  mm,	Y =   -43.216  mm,	Z =   -13.006  mm,
-	W = -177.8666 deg,	P =    0.4612 deg,	R =    0.0172 deg
+	X =    48.685  mm,	Y =   -43.217  mm,	Z =   -13.006  mm,
+	W = -177.8663 deg,	P =    0.4540 deg,	R =    0.0169 deg
 };
 P[67]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    52.638  mm,	Y =   -42.619  mm,	Z =   -13.003  mm,
-	W = -177.8326 deg,	P =    0.1191 deg,	R =    0.0045 deg
+	X =    52.624  mm,	Y =   -42.622  mm,	Z =   -13.004  mm,
+	W = -177.8345 deg,	P =    0.1088 deg,	R =    0.0041 deg
 };
 P[68]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    56.560  mm,	Y =   -41.910  mm,	Z =   -12.972  mm,
-	W = -177.7954 deg,	P =   -0.2475 deg,	R =   -0.0095 deg
+	X =    56.544  mm,	Y =   -41.913  mm,	Z =   -12.972  mm,
+	W = -177.8008 deg,	P =   -0.2565 deg,	R =   -0.0099 deg
 };
 P[69]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    60.460  mm,	Y =   -41.094  mm,	Z =   -12.910  mm,
-	W = -177.7530 deg,	P =   -0.6607 deg,	R =   -0.0259 deg
+	X =    60.443  mm,	Y =   -41.097  mm,	Z =   -12.910  mm,
+	W = -177.7561 deg,	P =   -0.6597 deg,	R =   -0.0258 deg
 };
 P[70]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    64.336  mm,	Y =   -40.174  mm,	Z =   -12.813  mm,
-	W = -177.7066 deg,	P =   -1.1390 deg,	R =   -0.0456 deg
+	X =    64.319  mm,	Y =   -40.179  mm,	Z =   -12.813  mm,
+	W = -177.7094 deg,	P =   -1.1290 deg,	R =   -0.0452 deg
 };
 P[71]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    68.187  mm,	Y =   -39.158  mm,	Z =   -12.677  mm,
-	W = -177.6577 deg,	P =   -1.6930 deg,	R =   -0.0692 deg
+	X =    68.169  mm,	Y =   -39.163  mm,	Z =   -12.678  mm,
+	W = -177.6527 deg,	P =   -1.6760 deg,	R =   -0.0687 deg
 };
 P[72]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    72.011  mm,	Y =   -38.050  mm,	Z =   -12.499  mm,
-	W = -177.6103 deg,	P =   -2.3251 deg,	R =   -0.0970 deg
+	X =    71.992  mm,	Y =   -38.056  mm,	Z =   -12.500  mm,
+	W = -177.5997 deg,	P =   -2.3002 deg,	R =   -0.0964 deg
 };
 P[73]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    75.806  mm,	Y =   -36.855  mm,	Z =   -12.272  mm,
-	W = -177.5682 deg,	P =   -3.0355 deg,	R =   -0.1289 deg
+	X =    75.786  mm,	Y =   -36.861  mm,	Z =   -12.273  mm,
+	W = -177.5617 deg,	P =   -3.0228 deg,	R =   -0.1287 deg
 };
 P[74]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    79.570  mm,	Y =   -35.577  mm,	Z =   -11.992  mm,
-	W = -177.5301 deg,	P =   -3.8225 deg,	R =   -0.1648 deg
+	X =    79.549  mm,	Y =   -35.584  mm,	Z =   -11.993  mm,
+	W = -177.5340 deg,	P =   -3.8240 deg,	R =   -0.1646 deg
 };
 P[75]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    83.301  mm,	Y =   -34.217  mm,	Z =   -11.655  mm,
-	W = -177.4997 deg,	P =   -4.6691 deg,	R =   -0.2037 deg
+	X =    83.279  mm,	Y =   -34.226  mm,	Z =   -11.657  mm,
+	W = -177.5117 deg,	P =   -4.6776 deg,	R =   -0.2030 deg
 };
 P[76]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    86.996  mm,	Y =   -32.776  mm,	Z =   -11.260  mm,
-	W = -177.4740 deg,	P =   -5.5679 deg,	R =   -0.2452 deg
+	X =    86.973  mm,	Y =   -32.785  mm,	Z =   -11.263  mm,
+	W = -177.4670 deg,	P =   -5.5728 deg,	R =   -0.2461 deg
 };
 P[77]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    90.648  mm,	Y =   -31.249  mm,	Z =   -10.806  mm,
-	W = -177.4550 deg,	P =   -6.4965 deg,	R =   -0.2881 deg
+	X =    90.625  mm,	Y =   -31.259  mm,	Z =   -10.810  mm,
+	W = -177.4285 deg,	P =   -6.4946 deg,	R =   -0.2911 deg
 };
 P[78]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    94.253  mm,	Y =   -29.628  mm,	Z =   -10.294  mm,
-	W = -177.4570 deg,	P =   -7.4456 deg,	R =   -0.3297 deg
+	X =    94.229  mm,	Y =   -29.640  mm,	Z =   -10.298  mm,
+	W = -177.4366 deg,	P =   -7.4214 deg,	R =   -0.3313 deg
 };
 P[79]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    97.799  mm,	Y =   -27.901  mm,	Z =    -9.725  mm,
-	W = -177.4883 deg,	P =   -8.4062 deg,	R =   -0.3674 deg
+	X =    97.774  mm,	Y =   -27.914  mm,	Z =    -9.729  mm,
+	W = -177.4790 deg,	P =   -8.3902 deg,	R =   -0.3681 deg
 };
 P[80]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   101.271  mm,	Y =   -26.048  mm,	Z =    -9.101  mm,
-	W = -177.5494 deg,	P =   -9.3584 deg,	R =   -0.3987 deg
+	X =   101.246  mm,	Y =   -26.062  mm,	Z =    -9.106  mm,
+	W = -177.5436 deg,	P =   -9.3559 deg,	R =   -0.3996 deg
 };
 P[81]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   104.650  mm,	Y =   -24.044  mm,	Z =    -8.431  mm,
-	W = -177.6389 deg,	P =  -10.2879 deg,	R =   -0.4219 deg
+	X =   104.625  mm,	Y =   -24.060  mm,	Z =    -8.436  mm,
+	W = -177.6430 deg,	P =  -10.2739 deg,	R =   -0.4206 deg
 };
 P[82]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   107.905  mm,	Y =   -21.858  mm,	Z =    -7.726  mm,
-	W = -177.7605 deg,	P =  -11.1773 deg,	R =   -0.4343 deg
+	X =   107.881  mm,	Y =   -21.876  mm,	Z =    -7.732  mm,
+	W = -177.7509 deg,	P =  -11.1704 deg,	R =   -0.4359 deg
 };
 P[83]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   111.000  mm,	Y =   -19.455  mm,	Z =    -7.001  mm,
-	W = -177.9249 deg,	P =  -12.0324 deg,	R =   -0.4328 deg
+	X =   110.977  mm,	Y =   -19.475  mm,	Z =    -7.007  mm,
+	W = -177.9149 deg,	P =  -12.0084 deg,	R =   -0.4340 deg
 };
 P[84]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   113.882  mm,	Y =   -16.803  mm,	Z =    -6.273  mm,
-	W = -178.1663 deg,	P =  -12.8272 deg,	R =   -0.4072 deg
+	X =   113.861  mm,	Y =   -16.825  mm,	Z =    -6.279  mm,
+	W = -178.1536 deg,	P =  -12.8492 deg,	R =   -0.4108 deg
 };
 P[85]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   116.498  mm,	Y =   -13.881  mm,	Z =    -5.579  mm,
-	W = -178.5395 deg,	P =  -13.5230 deg,	R =   -0.3416 deg
+	X =   116.479  mm,	Y =   -13.904  mm,	Z =    -5.584  mm,
+	W = -178.5588 deg,	P =  -13.5321 deg,	R =   -0.3373 deg
 };
 P[86]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   118.791  mm,	Y =   -10.687  mm,	Z =    -4.947  mm,
-	W = -178.9653 deg,	P =  -14.1469 deg,	R =   -0.2529 deg
+	X =   118.776  mm,	Y =   -10.710  mm,	Z =    -4.951  mm,
+	W = -179.0231 deg,	P =  -14.1353 deg,	R =   -0.2386 deg
 };
 P[87]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   120.716  mm,	Y =    -7.243  mm,	Z =    -4.407  mm,
-	W = -179.4684 deg,	P =  -14.6603 deg,	R =   -0.1345 deg
+	X =   120.705  mm,	Y =    -7.267  mm,	Z =    -4.410  mm,
+	W = -179.5149 deg,	P =  -14.6629 deg,	R =   -0.1228 deg
 };
 P[88]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   122.242  mm,	Y =    -3.589  mm,	Z =    -3.987  mm,
-	W =  179.9661 deg,	P =  -15.0662 deg,	R =    0.0088 deg
+	X =   122.233  mm,	Y =    -3.612  mm,	Z =    -3.989  mm,
+	W =  179.9517 deg,	P =  -15.0883 deg,	R =    0.0126 deg
 };
 P[89]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   123.346  mm,	Y =     0.227  mm,	Z =    -3.708  mm,
-	W =  179.3672 deg,	P =  -15.3544 deg,	R =    0.1676 deg
+	X =   123.341  mm,	Y =     0.205  mm,	Z =    -3.709  mm,
+	W =  179.3867 deg,	P =  -15.3822 deg,	R =    0.1627 deg
 };
 P[90]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   124.012  mm,	Y =     4.152  mm,	Z =    -3.584  mm,
-	W =  178.7944 deg,	P =  -15.5208 deg,	R =    0.3226 deg
+	X =   124.009  mm,	Y =     4.131  mm,	Z =    -3.585  mm,
+	W =  178.8052 deg,	P =  -15.5478 deg,	R =    0.3203 deg
 };
 P[91]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   124.196  mm,	Y =     8.130  mm,	Z =    -3.631  mm,
-	W =  178.2875 deg,	P =  -15.5592 deg,	R =    0.4595 deg
+	X =   124.197  mm,	Y =     8.110  mm,	Z =    -3.630  mm,
+	W =  178.3034 deg,	P =  -15.5830 deg,	R =    0.4559 deg
 };
 P[92]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   123.865  mm,	Y =    12.091  mm,	Z =    -3.852  mm,
-	W =  177.8793 deg,	P =  -15.4734 deg,	R =    0.5660 deg
+	X =   123.868  mm,	Y =    12.074  mm,	Z =    -3.850  mm,
+	W =  177.8952 deg,	P =  -15.5006 deg,	R =    0.5627 deg
 };
 P[93]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   122.969  mm,	Y =    15.948  mm,	Z =    -4.247  mm,
-	W =  177.6044 deg,	P =  -15.2347 deg,	R =    0.6298 deg
+	X =   122.972  mm,	Y =    15.936  mm,	Z =    -4.246  mm,
+	W =  177.5948 deg,	P =  -15.2570 deg,	R =    0.6333 deg
 };
 P[94]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   121.463  mm,	Y =    19.589  mm,	Z =    -4.806  mm,
-	W =  177.4480 deg,	P =  -14.8320 deg,	R =    0.6537 deg
+	X =   121.466  mm,	Y =    19.582  mm,	Z =    -4.805  mm,
+	W =  177.4404 deg,	P =  -14.8486 deg,	R =    0.6563 deg
 };
 P[95]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   119.350  mm,	Y =    22.889  mm,	Z =    -5.500  mm,
-	W =  177.3968 deg,	P =  -14.2678 deg,	R =    0.6420 deg
+	X =   119.352  mm,	Y =    22.886  mm,	Z =    -5.499  mm,
+	W =  177.4123 deg,	P =  -14.2673 deg,	R =    0.6381 deg
 };
 P[96]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   116.736  mm,	Y =    25.790  mm,	Z =    -6.276  mm,
-	W =  177.4131 deg,	P =  -13.5703 deg,	R =    0.6074 deg
+	X =   116.737  mm,	Y =    25.789  mm,	Z =    -6.276  mm,
+	W =  177.4573 deg,	P =  -13.5560 deg,	R =    0.5964 deg
 };
 P[97]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   113.776  mm,	Y =    28.330  mm,	Z =    -7.080  mm,
-	W =  177.4797 deg,	P =  -12.7741 deg,	R =    0.5576 deg
+	X =   113.775  mm,	Y =    28.330  mm,	Z =    -7.081  mm,
+	W =  177.5014 deg,	P =  -12.7841 deg,	R =    0.5532 deg
 };
 P[98]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   110.584  mm,	Y =    30.577  mm,	Z =    -7.875  mm,
-	W =  177.5667 deg,	P =  -11.9034 deg,	R =    0.5022 deg
+	X =   110.583  mm,	Y =    30.578  mm,	Z =    -7.875  mm,
+	W =  177.5409 deg,	P =  -11.9514 deg,	R =    0.5095 deg
 };
 P[99]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   107.237  mm,	Y =    32.600  mm,	Z =    -8.637  mm,
-	W =  177.6588 deg,	P =  -10.9809 deg,	R =    0.4462 deg
+	X =   107.237  mm,	Y =    32.601  mm,	Z =    -8.638  mm,
+	W =  177.6293 deg,	P =  -11.0176 deg,	R =    0.4533 deg
 };
 P[100]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
 	X =   103.781  mm,	Y =    34.448  mm,	Z =    -9.355  mm,
-	W =  177.7568 deg,	P =  -10.0501 deg,	R =    0.3917 deg
+	W =  177.7421 deg,	P =  -10.0588 deg,	R =    0.3946 deg
 };
 P[101]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   100.239  mm,	Y =    36.151  mm,	Z =   -10.016  mm,
-	W =  177.8696 deg,	P =   -9.0797 deg,	R =    0.3363 deg
+	X =   100.240  mm,	Y =    36.150  mm,	Z =   -10.016  mm,
+	W =  177.9047 deg,	P =   -9.0770 deg,	R =    0.3307 deg
 };
 P[102]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    96.627  mm,	Y =    37.723  mm,	Z =   -10.618  mm,
-	W =  177.9717 deg,	P =   -8.0970 deg,	R =    0.2858 deg
+	X =    96.629  mm,	Y =    37.722  mm,	Z =   -10.618  mm,
+	W =  177.9974 deg,	P =   -8.0802 deg,	R =    0.2816 deg
 };
 P[103]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    92.952  mm,	Y =    39.167  mm,	Z =   -11.158  mm,
-	W =  178.0679 deg,	P =   -7.1061 deg,	R =    0.2391 deg
+	X =    92.955  mm,	Y =    39.166  mm,	Z =   -11.157  mm,
+	W =  178.0717 deg,	P =   -7.0738 deg,	R =    0.2376 deg
 };
 P[104]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    89.218  mm,	Y =    40.474  mm,	Z =   -11.634  mm,
-	W =  178.1604 deg,	P =   -6.1309 deg,	R =    0.1965 deg
+	X =    89.222  mm,	Y =    40.473  mm,	Z =   -11.633  mm,
+	W =  178.1503 deg,	P =   -6.1200 deg,	R =    0.1973 deg
 };
 P[105]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    85.428  mm,	Y =    41.632  mm,	Z =   -12.046  mm,
-	W =  178.2439 deg,	P =   -5.1858 deg,	R =    0.1588 deg
+	X =    85.432  mm,	Y =    41.631  mm,	Z =   -12.045  mm,
+	W =  178.2309 deg,	P =   -5.2014 deg,	R =    0.1604 deg
 };
 P[106]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    81.583  mm,	Y =    42.621  mm,	Z =   -12.394  mm,
-	W =  178.3121 deg,	P =   -4.2763 deg,	R =    0.1259 deg
+	X =    81.588  mm,	Y =    42.620  mm,	Z =   -12.393  mm,
+	W =  178.3070 deg,	P =   -4.3027 deg,	R =    0.1271 deg
 };
 P[107]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    77.690  mm,	Y =    43.418  mm,	Z =   -12.679  mm,
-	W =  178.3671 deg,	P =   -3.4208 deg,	R =    0.0975 deg
+	X =    77.696  mm,	Y =    43.417  mm,	Z =   -12.678  mm,
+	W =  178.3554 deg,	P =   -3.4291 deg,	R =    0.0984 deg
 };
 P[108]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    73.754  mm,	Y =    44.002  mm,	Z =   -12.903  mm,
-	W =  178.4069 deg,	P =   -2.6414 deg,	R =    0.0734 deg
+	X =    73.761  mm,	Y =    44.002  mm,	Z =   -12.903  mm,
+	W =  178.3926 deg,	P =   -2.6393 deg,	R =    0.0740 deg
 };
 P[109]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    69.789  mm,	Y =    44.353  mm,	Z =   -13.070  mm,
-	W =  178.4318 deg,	P =   -1.9464 deg,	R =    0.0533 deg
+	X =    69.796  mm,	Y =    44.352  mm,	Z =   -13.070  mm,
+	W =  178.4289 deg,	P =   -1.9315 deg,	R =    0.0530 deg
 };
 P[110]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    65.807  mm,	Y =    44.453  mm,	Z =   -13.186  mm,
-	W =  178.4396 deg,	P =   -1.3416 deg,	R =    0.0365 deg
+	X =    65.815  mm,	Y =    44.453  mm,	Z =   -13.186  mm,
+	W =  178.4425 deg,	P =   -1.3228 deg,	R =    0.0360 deg
 };
 P[111]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    61.827  mm,	Y =    44.297  mm,	Z =   -13.256  mm,
-	W =  178.4270 deg,	P =   -0.8233 deg,	R =    0.0226 deg
+	X =    61.835  mm,	Y =    44.298  mm,	Z =   -13.256  mm,
+	W =  178.4390 deg,	P =   -0.8091 deg,	R =    0.0221 deg
 };
 P[112]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    57.864  mm,	Y =    43.885  mm,	Z =   -13.286  mm,
-	W =  178.3989 deg,	P =   -0.3811 deg,	R =    0.0107 deg
+	X =    57.872  mm,	Y =    43.887  mm,	Z =   -13.286  mm,
+	W =  178.4146 deg,	P =   -0.3808 deg,	R =    0.0105 deg
 };
 P[113]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    53.934  mm,	Y =    43.228  mm,	Z =   -13.280  mm,
-	W =  178.3544 deg,	P =    0.0011 deg,	R =    0.0000 deg
+	X =    53.943  mm,	Y =    43.230  mm,	Z =   -13.280  mm,
+	W =  178.3615 deg,	P =   -0.0019 deg,	R =    0.0001 deg
 };
 P[114]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    50.049  mm,	Y =    42.342  mm,	Z =   -13.242  mm,
-	W =  178.2948 deg,	P =    0.3453 deg,	R =   -0.0103 deg
+	X =    50.059  mm,	Y =    42.344  mm,	Z =   -13.242  mm,
+	W =  178.2985 deg,	P =    0.3466 deg,	R =   -0.0103 deg
 };
 P[115]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    46.218  mm,	Y =    41.249  mm,	Z =   -13.175  mm,
-	W =  178.2224 deg,	P =    0.6731 deg,	R =   -0.0209 deg
+	X =    46.228  mm,	Y =    41.252  mm,	Z =   -13.176  mm,
+	W =  178.2219 deg,	P =    0.6785 deg,	R =   -0.0211 deg
 };
 P[116]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    42.444  mm,	Y =    39.975  mm,	Z =   -13.080  mm,
-	W =  178.1373 deg,	P =    1.0068 deg,	R =   -0.0327 deg
+	X =    42.454  mm,	Y =    39.979  mm,	Z =   -13.080  mm,
+	W =  178.1342 deg,	P =    1.0095 deg,	R =   -0.0329 deg
 };
 P[117]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    38.726  mm,	Y =    38.545  mm,	Z =   -12.955  mm,
-	W =  178.0465 deg,	P =    1.3662 deg,	R =   -0.0466 deg
+	X =    38.737  mm,	Y =    38.549  mm,	Z =   -12.956  mm,
+	W =  178.0435 deg,	P =    1.3704 deg,	R =   -0.0468 deg
 };
 P[118]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    35.063  mm,	Y =    36.984  mm,	Z =   -12.801  mm,
-	W =  177.9500 deg,	P =    1.7645 deg,	R =   -0.0631 deg
+	X =    35.075  mm,	Y =    36.989  mm,	Z =   -12.801  mm,
+	W =  177.9455 deg,	P =    1.7725 deg,	R =   -0.0636 deg
 };
 P[119]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    31.449  mm,	Y =    35.314  mm,	Z =   -12.614  mm,
-	W =  177.8489 deg,	P =    2.2195 deg,	R =   -0.0833 deg
+	X =    31.462  mm,	Y =    35.320  mm,	Z =   -12.615  mm,
+	W =  177.8415 deg,	P =    2.2202 deg,	R =   -0.0837 deg
 };
 P[120]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    27.878  mm,	Y =    33.559  mm,	Z =   -12.392  mm,
-	W =  177.7514 deg,	P =    2.7450 deg,	R =   -0.1077 deg
+	X =    27.892  mm,	Y =    33.566  mm,	Z =   -12.393  mm,
+	W =  177.7464 deg,	P =    2.7251 deg,	R =   -0.1072 deg
 };
 P[121]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    24.343  mm,	Y =    31.738  mm,	Z =   -12.132  mm,
-	W =  177.6625 deg,	P =    3.3485 deg,	R =   -0.1366 deg
+	X =    24.358  mm,	Y =    31.745  mm,	Z =   -12.133  mm,
+	W =  177.6638 deg,	P =    3.3206 deg,	R =   -0.1354 deg
 };
 P[122]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    20.839  mm,	Y =    29.864  mm,	Z =   -11.829  mm,
-	W =  177.5866 deg,	P =    4.0405 deg,	R =   -0.1702 deg
+	X =    20.852  mm,	Y =    29.877  mm,	Z =   -11.830  mm,
+	W =  177.5977 deg,	P =    4.0218 deg,	R =   -0.1686 deg
 };
 P[123]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    17.352  mm,	Y =    27.967  mm,	Z =   -11.478  mm,
-	W =  177.5283 deg,	P =    4.8117 deg,	R =   -0.2075 deg
+	X =    17.367  mm,	Y =    27.978  mm,	Z =   -11.480  mm,
+	W =  177.5449 deg,	P =    4.7972 deg,	R =   -0.2054 deg
 };
 P[124]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    13.877  mm,	Y =    26.057  mm,	Z =   -11.077  mm,
-	W =  177.4822 deg,	P =    5.6505 deg,	R =   -0.2481 deg
+	X =    13.893  mm,	Y =    26.070  mm,	Z =   -11.080  mm,
+	W =  177.4720 deg,	P =    5.6437 deg,	R =   -0.2488 deg
 };
 P[125]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    10.406  mm,	Y =    24.153  mm,	Z =   -10.622  mm,
-	W =  177.4615 deg,	P =    6.5472 deg,	R =   -0.2896 deg
+	X =    10.425  mm,	Y =    24.163  mm,	Z =   -10.625  mm,
+	W =  177.4230 deg,	P =    6.5540 deg,	R =   -0.2943 deg
 };
 P[126]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     6.934  mm,	Y =    22.264  mm,	Z =   -10.111  mm,
-	W =  177.4638 deg,	P =    7.4784 deg,	R =   -0.3303 deg
+	X =     6.952  mm,	Y =    22.278  mm,	Z =   -10.114  mm,
+	W =  177.4233 deg,	P =    7.4961 deg,	R =   -0.3364 deg
 };
 P[127]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =     3.451  mm,	Y =    20.413  mm,	Z =    -9.542  mm,
-	W =  177.4813 deg,	P =    8.4063 deg,	R =   -0.3684 deg
+	X =     3.472  mm,	Y =    20.424  mm,	Z =    -9.545  mm,
+	W =  177.4935 deg,	P =    8.4109 deg,	R =   -0.3669 deg
 };
 P[128]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    -0.049  mm,	Y =    18.613  mm,	Z =    -8.918  mm,
-	W =  177.5265 deg,	P =    9.2663 deg,	R =   -0.3985 deg
+	X =    -0.027  mm,	Y =    18.624  mm,	Z =    -8.922  mm,
+	W =  177.5560 deg,	P =    9.2510 deg,	R =   -0.3931 deg
 };
 P[129]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    -3.576  mm,	Y =    16.883  mm,	Z =    -8.244  mm,
-	W =  177.6004 deg,	P =    9.9943 deg,	R =   -0.4167 deg
+	X =    -3.552  mm,	Y =    16.894  mm,	Z =    -8.248  mm,
+	W =  177.6047 deg,	P =    9.9971 deg,	R =   -0.4161 deg
 };
 P[130]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =    -7.135  mm,	Y =    15.240  mm,	Z =    -7.529  mm,
-	W =  177.6949 deg,	P =   10.5409 deg,	R =   -0.4219 deg
+	X =    -7.111  mm,	Y =    15.252  mm,	Z =    -7.534  mm,
+	W =  177.6818 deg,	P =   10.5562 deg,	R =   -0.4249 deg
 };
 P[131]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -10.735  mm,	Y =    13.701  mm,	Z =    -6.785  mm,
-	W =  177.7961 deg,	P =   10.8529 deg,	R =   -0.4152 deg
+	X =   -10.709  mm,	Y =    13.711  mm,	Z =    -6.790  mm,
+	W =  177.7889 deg,	P =   10.8741 deg,	R =   -0.4173 deg
 };
 P[132]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -14.381  mm,	Y =    12.281  mm,	Z =    -6.028  mm,
-	W =  177.9085 deg,	P =   10.8852 deg,	R =   -0.3951 deg
+	X =   -14.353  mm,	Y =    12.291  mm,	Z =    -6.034  mm,
+	W =  177.9071 deg,	P =   10.9059 deg,	R =   -0.3961 deg
 };
 P[133]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -18.079  mm,	Y =    11.002  mm,	Z =    -5.277  mm,
-	W =  178.0239 deg,	P =   10.6238 deg,	R =   -0.3645 deg
+	X =   -18.051  mm,	Y =    11.012  mm,	Z =    -5.283  mm,
+	W =  178.0229 deg,	P =   10.6272 deg,	R =   -0.3648 deg
 };
 P[134]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -21.837  mm,	Y =     9.893  mm,	Z =    -4.551  mm,
-	W =  178.1350 deg,	P =   10.0824 deg,	R =   -0.3266 deg
+	X =   -21.807  mm,	Y =     9.901  mm,	Z =    -4.556  mm,
+	W =  178.1269 deg,	P =   10.1003 deg,	R =   -0.3286 deg
 };
 P[135]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -25.651  mm,	Y =     8.964  mm,	Z =    -3.868  mm,
-	W =  178.2381 deg,	P =    9.3026 deg,	R =   -0.2849 deg
+	X =   -25.621  mm,	Y =     8.971  mm,	Z =    -3.873  mm,
+	W =  178.2147 deg,	P =    9.3616 deg,	R =   -0.2905 deg
 };
 P[136]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -29.518  mm,	Y =     8.234  mm,	Z =    -3.243  mm,
-	W =  178.3232 deg,	P =    8.3581 deg,	R =   -0.2438 deg
+	X =   -29.486  mm,	Y =     8.239  mm,	Z =    -3.248  mm,
+	W =  178.3042 deg,	P =    8.4155 deg,	R =   -0.2483 deg
 };
 P[137]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -33.432  mm,	Y =     7.732  mm,	Z =    -2.688  mm,
-	W =  178.3842 deg,	P =    7.3165 deg,	R =   -0.2058 deg
+	X =   -33.399  mm,	Y =     7.735  mm,	Z =    -2.692  mm,
+	W =  178.3692 deg,	P =    7.3365 deg,	R =   -0.2083 deg
 };
 P[138]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -37.379  mm,	Y =     7.472  mm,	Z =    -2.210  mm,
-	W =  178.4142 deg,	P =    6.2635 deg,	R =   -0.1731 deg
+	X =   -37.346  mm,	Y =     7.473  mm,	Z =    -2.214  mm,
+	W =  178.4086 deg,	P =    6.2449 deg,	R =   -0.1732 deg
 };
 P[139]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -41.343  mm,	Y =     7.452  mm,	Z =    -1.811  mm,
-	W =  178.4181 deg,	P =    5.2578 deg,	R =   -0.1450 deg
+	X =   -41.310  mm,	Y =     7.451  mm,	Z =    -1.814  mm,
+	W =  178.4255 deg,	P =    5.2260 deg,	R =   -0.1434 deg
 };
 P[140]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -45.308  mm,	Y =     7.675  mm,	Z =    -1.485  mm,
-	W =  178.3987 deg,	P =    4.3448 deg,	R =   -0.1213 deg
+	X =   -45.274  mm,	Y =     7.671  mm,	Z =    -1.488  mm,
+	W =  178.4086 deg,	P =    4.3158 deg,	R =   -0.1198 deg
 };
 P[141]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -49.256  mm,	Y =     8.152  mm,	Z =    -1.228  mm,
-	W =  178.3483 deg,	P =    3.5462 deg,	R =   -0.1022 deg
+	X =   -49.221  mm,	Y =     8.147  mm,	Z =    -1.230  mm,
+	W =  178.3489 deg,	P =    3.5466 deg,	R =   -0.1022 deg
 };
 P[142]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -53.173  mm,	Y =     8.854  mm,	Z =    -1.030  mm,
-	W =  178.2703 deg,	P =    2.8690 deg,	R =   -0.0866 deg
+	X =   -53.138  mm,	Y =     8.847  mm,	Z =    -1.031  mm,
+	W =  178.2663 deg,	P =    2.8780 deg,	R =   -0.0871 deg
 };
 P[143]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -57.050  mm,	Y =     9.760  mm,	Z =    -0.884  mm,
-	W =  178.1750 deg,	P =    2.3061 deg,	R =   -0.0735 deg
+	X =   -57.015  mm,	Y =     9.751  mm,	Z =    -0.885  mm,
+	W =  178.1606 deg,	P =    2.3132 deg,	R =   -0.0743 deg
 };
 P[144]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -60.882  mm,	Y =    10.850  mm,	Z =    -0.781  mm,
-	W =  178.0711 deg,	P =    1.8457 deg,	R =   -0.0621 deg
+	X =   -60.847  mm,	Y =    10.839  mm,	Z =    -0.782  mm,
+	W =  178.0553 deg,	P =    1.8428 deg,	R =   -0.0626 deg
 };
 P[145]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -64.664  mm,	Y =    12.103  mm,	Z =    -0.716  mm,
-	W =  177.9587 deg,	P =    1.4734 deg,	R =   -0.0525 deg
+	X =   -64.628  mm,	Y =    12.091  mm,	Z =    -0.716  mm,
+	W =  177.9458 deg,	P =    1.4641 deg,	R =   -0.0525 deg
 };
 P[146]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -68.402  mm,	Y =    13.484  mm,	Z =    -0.681  mm,
-	W =  177.8475 deg,	P =    1.1741 deg,	R =   -0.0441 deg
+	X =   -68.366  mm,	Y =    13.470  mm,	Z =    -0.681  mm,
+	W =  177.8394 deg,	P =    1.1614 deg,	R =   -0.0438 deg
 };
 P[147]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -72.103  mm,	Y =    14.961  mm,	Z =    -0.670  mm,
-	W =  177.7451 deg,	P =    0.9347 deg,	R =   -0.0368 deg
+	X =   -72.066  mm,	Y =    14.946  mm,	Z =    -0.670  mm,
+	W =  177.7391 deg,	P =    0.9245 deg,	R =   -0.0365 deg
 };
 P[148]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -75.778  mm,	Y =    16.504  mm,	Z =    -0.679  mm,
-	W =  177.6551 deg,	P =    0.7443 deg,	R =   -0.0305 deg
+	X =   -75.740  mm,	Y =    16.487  mm,	Z =    -0.679  mm,
+	W =  177.6507 deg,	P =    0.7389 deg,	R =   -0.0303 deg
 };
 P[149]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -79.440  mm,	Y =    18.075  mm,	Z =    -0.702  mm,
-	W =  177.5834 deg,	P =    0.5923 deg,	R =   -0.0250 deg
+	X =   -79.401  mm,	Y =    18.058  mm,	Z =    -0.702  mm,
+	W =  177.5763 deg,	P =    0.5941 deg,	R =   -0.0251 deg
 };
 P[150]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -83.107  mm,	Y =    19.637  mm,	Z =    -0.735  mm,
-	W =  177.5308 deg,	P =    0.4708 deg,	R =   -0.0203 deg
+	X =   -83.066  mm,	Y =    19.620  mm,	Z =    -0.734  mm,
+	W =  177.5227 deg,	P =    0.4740 deg,	R =   -0.0205 deg
 };
 P[151]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -86.796  mm,	Y =    21.143  mm,	Z =    -0.774  mm,
-	W =  177.4969 deg,	P =    0.3733 deg,	R =   -0.0163 deg
+	X =   -86.754  mm,	Y =    21.127  mm,	Z =    -0.773  mm,
+	W =  177.4879 deg,	P =    0.3759 deg,	R =   -0.0165 deg
 };
 P[152]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -90.531  mm,	Y =    22.531  mm,	Z =    -0.813  mm,
-	W =  177.4794 deg,	P =    0.2941 deg,	R =   -0.0129 deg
+	X =   -90.488  mm,	Y =    22.516  mm,	Z =    -0.813  mm,
+	W =  177.4709 deg,	P =    0.2957 deg,	R =   -0.0131 deg
 };
 P[153]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -94.336  mm,	Y =    23.716  mm,	Z =    -0.848  mm,
-	W =  177.4748 deg,	P =    0.2308 deg,	R =   -0.0102 deg
+	X =   -94.290  mm,	Y =    23.704  mm,	Z =    -0.848  mm,
+	W =  177.4679 deg,	P =    0.2303 deg,	R =   -0.0102 deg
 };
 P[154]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -98.226  mm,	Y =    24.573  mm,	Z =    -0.872  mm,
-	W =  177.4774 deg,	P =    0.1801 deg,	R =   -0.0079 deg
+	X =   -98.180  mm,	Y =    24.566  mm,	Z =    -0.872  mm,
+	W =  177.4700 deg,	P =    0.1782 deg,	R =   -0.0079 deg
 };
 P[155]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -102.190  mm,	Y =    24.924  mm,	Z =    -0.877  mm,
-	W =  177.4798 deg,	P =    0.1395 deg,	R =   -0.0061 deg
+	X =  -102.148  mm,	Y =    24.924  mm,	Z =    -0.877  mm,
+	W =  177.4713 deg,	P =    0.1387 deg,	R =   -0.0061 deg
 };
 P[156]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -106.148  mm,	Y =    24.549  mm,	Z =    -0.852  mm,
-	W =  177.4772 deg,	P =    0.1082 deg,	R =   -0.0048 deg
+	X =  -106.115  mm,	Y =    24.556  mm,	Z =    -0.852  mm,
+	W =  177.4697 deg,	P =    0.1084 deg,	R =   -0.0048 deg
 };
 P[157]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -109.898  mm,	Y =    23.240  mm,	Z =    -0.787  mm,
-	W =  177.4755 deg,	P =    0.0852 deg,	R =   -0.0038 deg
+	X =  -109.878  mm,	Y =    23.250  mm,	Z =    -0.788  mm,
+	W =  177.4690 deg,	P =    0.0864 deg,	R =   -0.0038 deg
 };
 P[158]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -113.227  mm,	Y =    21.070  mm,	Z =    -0.687  mm,
-	W =  177.4971 deg,	P =    0.0685 deg,	R =   -0.0030 deg
+	X =  -113.216  mm,	Y =    21.078  mm,	Z =    -0.688  mm,
+	W =  177.4894 deg,	P =    0.0702 deg,	R =   -0.0031 deg
 };
 P[159]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -116.065  mm,	Y =    18.283  mm,	Z =    -0.564  mm,
-	W =  177.5766 deg,	P =    0.0565 deg,	R =   -0.0024 deg
+	X =  -116.059  mm,	Y =    18.290  mm,	Z =    -0.564  mm,
+	W =  177.5727 deg,	P =    0.0590 deg,	R =   -0.0025 deg
 };
 P[160]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -118.419  mm,	Y =    15.074  mm,	Z =    -0.430  mm,
-	W =  177.7405 deg,	P =    0.0487 deg,	R =   -0.0019 deg
+	X =  -118.416  mm,	Y =    15.080  mm,	Z =    -0.430  mm,
+	W =  177.7429 deg,	P =    0.0498 deg,	R =   -0.0020 deg
 };
 P[161]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -120.364  mm,	Y =    11.601  mm,	Z =    -0.298  mm,
-	W =  178.0043 deg,	P =    0.0437 deg,	R =   -0.0015 deg
+	X =  -120.362  mm,	Y =    11.606  mm,	Z =    -0.298  mm,
+	W =  178.0079 deg,	P =    0.0417 deg,	R =   -0.0015 deg
 };
 P[162]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -121.930  mm,	Y =     7.941  mm,	Z =    -0.181  mm,
-	W =  178.3735 deg,	P =    0.0382 deg,	R =   -0.0011 deg
+	X =  -121.928  mm,	Y =     7.945  mm,	Z =    -0.181  mm,
+	W =  178.3687 deg,	P =    0.0377 deg,	R =   -0.0011 deg
 };
 P[163]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -123.119  mm,	Y =     4.141  mm,	Z =    -0.087  mm,
-	W =  178.8454 deg,	P =    0.0353 deg,	R =   -0.0007 deg
+	X =  -123.118  mm,	Y =     4.144  mm,	Z =    -0.087  mm,
+	W =  178.8144 deg,	P =    0.0380 deg,	R =   -0.0008 deg
 };
 P[164]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -123.901  mm,	Y =     0.236  mm,	Z =    -0.025  mm,
-	W =  179.3961 deg,	P =    0.0328 deg,	R =   -0.0003 deg
+	X =  -123.901  mm,	Y =     0.238  mm,	Z =    -0.025  mm,
+	W =  179.3680 deg,	P =    0.0365 deg,	R =   -0.0004 deg
 };
 P[165]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
 	X =  -124.202  mm,	Y =    -3.734  mm,	Z =    -0.003  mm,
-	W =  179.9921 deg,	P =    0.0355 deg,	R =    0.0000 deg
+	W =  179.9822 deg,	P =    0.0408 deg,	R =    0.0000 deg
 };
 P[166]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -123.863  mm,	Y =    -7.699  mm,	Z =    -0.023  mm,
-	W = -179.4171 deg,	P =    0.0356 deg,	R =    0.0004 deg
+	X =  -123.862  mm,	Y =    -7.704  mm,	Z =    -0.023  mm,
+	W = -179.4186 deg,	P =    0.0375 deg,	R =    0.0004 deg
 };
 P[167]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -122.745  mm,	Y =   -11.513  mm,	Z =    -0.081  mm,
-	W = -178.8789 deg,	P =    0.0357 deg,	R =    0.0007 deg
+	X =  -122.740  mm,	Y =   -11.526  mm,	Z =    -0.082  mm,
+	W = -178.8680 deg,	P =    0.0297 deg,	R =    0.0006 deg
 };
 P[168]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -120.792  mm,	Y =   -14.974  mm,	Z =    -0.165  mm,
-	W = -178.4424 deg,	P =    0.0433 deg,	R =    0.0012 deg
+	X =  -120.777  mm,	Y =   -14.992  mm,	Z =    -0.165  mm,
+	W = -178.4188 deg,	P =    0.0391 deg,	R =    0.0011 deg
 };
 P[169]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -118.129  mm,	Y =   -17.928  mm,	Z =    -0.256  mm,
-	W = -178.1216 deg,	P =    0.0512 deg,	R =    0.0017 deg
+	X =  -118.108  mm,	Y =   -17.948  mm,	Z =    -0.257  mm,
+	W = -178.1052 deg,	P =    0.0472 deg,	R =    0.0016 deg
 };
 P[170]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -115.018  mm,	Y =   -20.410  mm,	Z =    -0.345  mm,
-	W = -177.9026 deg,	P =    0.0617 deg,	R =    0.0023 deg
+	X =  -114.992  mm,	Y =   -20.429  mm,	Z =    -0.346  mm,
+	W = -177.8948 deg,	P =    0.0631 deg,	R =    0.0023 deg
 };
 P[171]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -111.622  mm,	Y =   -22.489  mm,	Z =    -0.429  mm,
-	W = -177.7528 deg,	P =    0.0760 deg,	R =    0.0030 deg
+	X =  -111.592  mm,	Y =   -22.505  mm,	Z =    -0.429  mm,
+	W = -177.7464 deg,	P =    0.0807 deg,	R =    0.0032 deg
 };
 P[172]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -108.041  mm,	Y =   -24.234  mm,	Z =    -0.504  mm,
-	W = -177.6510 deg,	P =    0.0971 deg,	R =    0.0040 deg
+	X =  -108.011  mm,	Y =   -24.248  mm,	Z =    -0.505  mm,
+	W = -177.6445 deg,	P =    0.0982 deg,	R =    0.0040 deg
 };
 P[173]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -104.338  mm,	Y =   -25.704  mm,	Z =    -0.573  mm,
-	W = -177.5855 deg,	P =    0.1226 deg,	R =    0.0052 deg
+	X =  -104.307  mm,	Y =   -25.715  mm,	Z =    -0.573  mm,
+	W = -177.5809 deg,	P =    0.1183 deg,	R =    0.0050 deg
 };
 P[174]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =  -100.552  mm,	Y =   -26.943  mm,	Z =    -0.635  mm,
-	W = -177.5416 deg,	P =    0.1546 deg,	R =    0.0066 deg
+	X =  -100.521  mm,	Y =   -26.953  mm,	Z =    -0.635  mm,
+	W = -177.5340 deg,	P =    0.1523 deg,	R =    0.0066 deg
 };
 P[175]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -96.707  mm,	Y =   -27.990  mm,	Z =    -0.692  mm,
-	W = -177.5131 deg,	P =    0.1982 deg,	R =    0.0086 deg
+	X =   -96.677  mm,	Y =   -27.997  mm,	Z =    -0.692  mm,
+	W = -177.5054 deg,	P =    0.1972 deg,	R =    0.0086 deg
 };
 P[176]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -92.822  mm,	Y =   -28.876  mm,	Z =    -0.746  mm,
-	W = -177.4952 deg,	P =    0.2542 deg,	R =    0.0111 deg
+	X =   -92.793  mm,	Y =   -28.882  mm,	Z =    -0.746  mm,
+	W = -177.4876 deg,	P =    0.2539 deg,	R =    0.0111 deg
 };
 P[177]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -88.909  mm,	Y =   -29.630  mm,	Z =    -0.799  mm,
-	W = -177.4842 deg,	P =    0.3262 deg,	R =    0.0143 deg
+	X =   -88.881  mm,	Y =   -29.635  mm,	Z =    -0.799  mm,
+	W = -177.4773 deg,	P =    0.3244 deg,	R =    0.0143 deg
 };
 P[178]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -84.978  mm,	Y =   -30.279  mm,	Z =    -0.853  mm,
-	W = -177.4779 deg,	P =    0.4186 deg,	R =    0.0184 deg
+	X =   -84.950  mm,	Y =   -30.283  mm,	Z =    -0.853  mm,
+	W = -177.4725 deg,	P =    0.4142 deg,	R =    0.0183 deg
 };
 P[179]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -81.033  mm,	Y =   -30.844  mm,	Z =    -0.910  mm,
-	W = -177.4751 deg,	P =    0.5372 deg,	R =    0.0237 deg
+	X =   -81.007  mm,	Y =   -30.848  mm,	Z =    -0.911  mm,
+	W = -177.4706 deg,	P =    0.5322 deg,	R =    0.0235 deg
 };
 P[180]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -77.081  mm,	Y =   -31.349  mm,	Z =    -0.975  mm,
-	W = -177.4742 deg,	P =    0.6880 deg,	R =    0.0303 deg
+	X =   -77.055  mm,	Y =   -31.352  mm,	Z =    -0.975  mm,
+	W = -177.4698 deg,	P =    0.6855 deg,	R =    0.0303 deg
 };
 P[181]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -73.123  mm,	Y =   -31.807  mm,	Z =    -1.049  mm,
-	W = -177.4755 deg,	P =    0.8793 deg,	R =    0.0388 deg
+	X =   -73.099  mm,	Y =   -31.810  mm,	Z =    -1.049  mm,
+	W = -177.4670 deg,	P =    0.8783 deg,	R =    0.0389 deg
 };
 P[182]{
    GP1:
 	UF : 1, UT : 1,		CONFIG : 'N U T, 0, 0, 0',
-	X =   -72.662  mm,	Y =   -33.128  mm,	Z =    28.919  mm,
-	W = -177.4755 deg,	P =    0.8793 deg,	R =    0.0388 deg
+	X =   -72.638  mm,	Y =   -33.135  mm,	Z =    28.918  mm,
+	W = -177.4670 deg,	P =    0.8783 deg,	R =    0.0389 deg
 };
 /END

@@ -1,0 +1,2 @@
+robot: paper2014
+"resample\nx": 1
