@@ -2,6 +2,8 @@
 // rest, libsolepath_scan for point clouds), run the mesh checks, decide the units, scale to mm.
 #include "../scan/solepath_scan.h"
 #include "readers.hpp"
+#include "glb_check.hpp"
+#include "off_check.hpp"
 #include "zip_check.hpp"
 #include "solepath/io/error.hpp"
 #include "solepath/io/mesh_import.hpp"
@@ -441,6 +443,8 @@ ImportedMesh import_mesh(const std::string& path, const ImportOptions& options) 
         else detail::read_ply(bytes, path);
       }
       if (result.format == "3mf") detail::check_zip(bytes, path);  // assimp aborts on bad CRCs
+      if (result.format == "off") detail::check_off(bytes, path);  // its OFF loader crashes
+      if (result.format == "glb") detail::check_glb(bytes, path);  // it trusts the lengths
       detail::RawMesh raw = !native                    ? read_with_assimp(path)
                             : result.format == "stl" ? detail::read_stl(bytes, path)
                                                      : detail::read_ply(bytes, path);

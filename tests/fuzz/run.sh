@@ -34,11 +34,12 @@ add_subdirectory("$root/tests/fuzz" fuzz)
 EOF
 fi
 if [ ! -f "$build/CMakeCache.txt" ]; then
+  mkdir -p "$build"
   CC=clang CXX=clang++ cmake -S "$source_dir" -B "$build" -G Ninja \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSOLEPATH_FUZZ=ON -DBUILD_TESTING=OFF \
     -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
-    -DCMAKE_EXE_LINKER_FLAGS="$link" -DCMAKE_SHARED_LINKER_FLAGS="$link" >"$build.configure.log" 2>&1 || {
-    note "configure failed; see $build.configure.log"; tail -n 20 "$build.configure.log" >&2; exit 1; }
+    -DCMAKE_EXE_LINKER_FLAGS="$link" -DCMAKE_SHARED_LINKER_FLAGS="$link" >"$build/configure.log" 2>&1 || {
+    note "configure failed; see $build/configure.log"; tail -n 20 "$build/configure.log" >&2; exit 1; }
 fi
 note "building ${targets[*]} and solepath in $build"
 ninja -C "$build" -j 2 "${targets[@]}" solepath >"$build/fuzz-build.log" 2>&1 || {
