@@ -10,6 +10,7 @@
 #include "solepath/kinematics/robot.hpp"
 #include "solepath/kinematics/rotation.hpp"
 #include "test_common.hpp"
+#include "ik_checks.hpp"
 #include "test_robots.hpp"
 
 namespace solepath::kinematics {
@@ -19,15 +20,8 @@ using solepath::test::angle_difference;
 namespace tol = solepath::test::tol;
 constexpr double pi = std::numbers::pi;
 
-double max_joint_difference(const Joints& a, const Joints& b) {
-  double worst = 0;
-  for (int i = 0; i < 6; ++i) worst = std::max(worst, std::abs(angle_difference(a[i], b[i])));
-  return worst;
-}
-
-bool is_valid(const Joints& q) {
-  return std::isfinite(q[0]);
-}
+using solepath::test::is_valid;
+using solepath::test::max_joint_difference;
 
 // Distances from the three singularities of an OPW arm, for skipping near-singular samples.
 struct Singularity {
@@ -362,18 +356,8 @@ struct Worst {
   int worst_kind = -1, worst_solution = -1;
 };
 
-std::string to_sci(double value) {
-  std::ostringstream out;
-  out << std::setprecision(3) << value;
-  return out.str();
-}
-
-std::string to_text(const Joints& q) {
-  std::ostringstream out;
-  out << std::setprecision(17) << "{" << q[0] << ", " << q[1] << ", " << q[2] << ", " << q[3]
-      << ", " << q[4] << ", " << q[5] << "}";
-  return out.str();
-}
+using solepath::test::to_sci;
+using solepath::test::to_text;
 
 // Joints of a sample: uniform, or placed in one singularity's neighbourhood (distance 10^-u rad
 // for u uniform in [0, 12], or exactly on it) - wrist (model q5 at 0 or pi), elbow (stretched or
@@ -465,36 +449,6 @@ TEST(OpwAccuracy, HundredThousandPosesPerPresetIncludingSingularNeighbourhoods) 
   }
 }
 
-// Damped least squares from a starting joint vector, with a numerical Jacobian: an IK solver that
-// shares nothing with the closed form. Returns true when it converged onto T.
-bool numerical_ik(const Robot& robot, const Eigen::Isometry3d& T, Joints& q) {
-  auto error = [&](const Joints& x) {
-    const Eigen::Isometry3d F = forward_kinematics(robot, x);
-    Eigen::Matrix<double, 6, 1> e;
-    e.head<3>() = (T.translation() - F.translation()) / 100;  // 100 mm ~ 1 rad
-    e.tail<3>() = to_rotation_vector(T.linear() * F.linear().transpose());
-    return e;
-  };
-  for (int iteration = 0; iteration < 200; ++iteration) {
-    const Eigen::Matrix<double, 6, 1> e = error(q);
-    if (e.norm() < 1e-13) return true;
-    Eigen::Matrix<double, 6, 6> J;
-    for (int j = 0; j < 6; ++j) {
-      Joints a = q, b = q;
-      a[j] += 1e-7;
-      b[j] -= 1e-7;
-      J.col(j) = (error(b) - error(a)) / 2e-7;  // d(-e)/dq: how FK moves toward T
-    }
-    const double lambda = std::min(1e-2, e.norm());
-    const Eigen::Matrix<double, 6, 1> dq =
-        (J.transpose() * J + lambda * lambda * Eigen::Matrix<double, 6, 6>::Identity())
-            .ldlt()
-            .solve(J.transpose() * e);
-    for (int j = 0; j < 6; ++j) q[j] += std::clamp(dq[j], -0.3, 0.3);
-  }
-  return error(q).norm() < 1e-13;
-}
-
 TEST(OpwAccuracy, SolutionSetsAreCompleteAgainstSampledSolutions) {
   // Completeness: solutions found by an independent numerical solver from randomly sampled
   // starting joints must all be among the closed form's solutions of the pose.
@@ -509,18 +463,8 @@ TEST(OpwAccuracy, SolutionSetsAreCompleteAgainstSampledSolutions) {
       if (s.wrist < 0.05 || s.shoulder < 20 || s.elbow < 0.05) continue;  // well-conditioned only
       ++checked_poses;
       const Eigen::Isometry3d T = forward_kinematics(robot, q);
-      const auto solutions = inverse_kinematics(robot, T);
-      for (int seed = 0; seed < 24; ++seed) {
-        Joints x;
-        for (double& v : x) v = angle(rng);
-        if (!numerical_ik(robot, T, x)) continue;
-        ++found;
-        double nearest = 1e9;
-        for (const Joints& sol : solutions) {
-          if (is_valid(sol)) nearest = std::min(nearest, max_joint_difference(sol, x));
-        }
-        EXPECT_LT(nearest, 1e-6) << robot.name << " sample " << sample << " seed " << seed;
-      }
+      found += solepath::test::expect_numerical_solutions_among(
+          robot, T, inverse_kinematics(robot, T), rng, 24, "sample " + std::to_string(sample));
     }
     EXPECT_GT(checked_poses, 20) << robot.name;
     EXPECT_GT(found, 10 * checked_poses) << robot.name;  // the sampler does find solutions

@@ -11,6 +11,7 @@
 #include "solepath/kinematics/robot.hpp"
 #include "solepath/kinematics/rotation.hpp"
 #include "test_common.hpp"
+#include "ik_checks.hpp"
 #include "test_robots.hpp"
 
 namespace solepath::kinematics {
@@ -35,13 +36,8 @@ std::vector<Robot> ur_robots() {
           ur_robot("ur10e", {180.7, -612.7, -571.55, 174.15, 119.85, 116.55})};
 }
 
-bool is_valid(const Joints& q) { return std::isfinite(q[0]); }
-
-double max_joint_difference(const Joints& a, const Joints& b) {
-  double worst = 0;
-  for (int i = 0; i < 6; ++i) worst = std::max(worst, std::abs(angle_difference(a[i], b[i])));
-  return worst;
-}
+using solepath::test::is_valid;
+using solepath::test::max_joint_difference;
 
 // Standard DH link transform, written out independently of ur.cpp.
 Eigen::Matrix4d dh(double theta, double d, double a, double alpha) {
@@ -111,18 +107,8 @@ Joints sample_joints(const UrParameters& p, std::mt19937& rng, int kind) {
   return q;
 }
 
-std::string to_sci(double value) {
-  std::ostringstream out;
-  out << std::setprecision(3) << value;
-  return out.str();
-}
-
-std::string to_text(const Joints& q) {
-  std::ostringstream out;
-  out << std::setprecision(17) << "{" << q[0] << ", " << q[1] << ", " << q[2] << ", " << q[3]
-      << ", " << q[4] << ", " << q[5] << "}";
-  return out.str();
-}
+using solepath::test::to_sci;
+using solepath::test::to_text;
 
 TEST(Ur, HundredThousandPosesPerPresetIncludingSingularNeighbourhoods) {
   for (const Robot& robot : ur_robots()) {
@@ -174,35 +160,6 @@ TEST(Ur, HundredThousandPosesPerPresetIncludingSingularNeighbourhoods) {
   }
 }
 
-// Damped least squares with a numerical Jacobian: shares nothing with the closed form.
-bool numerical_ik(const Robot& robot, const Eigen::Isometry3d& T, Joints& q) {
-  auto error = [&](const Joints& x) {
-    const Eigen::Isometry3d F = forward_kinematics(robot, x);
-    Eigen::Matrix<double, 6, 1> e;
-    e.head<3>() = (T.translation() - F.translation()) / 100;
-    e.tail<3>() = to_rotation_vector(T.linear() * F.linear().transpose());
-    return e;
-  };
-  for (int iteration = 0; iteration < 200; ++iteration) {
-    const Eigen::Matrix<double, 6, 1> e = error(q);
-    if (e.norm() < 1e-13) return true;
-    Eigen::Matrix<double, 6, 6> J;
-    for (int j = 0; j < 6; ++j) {
-      Joints a = q, b = q;
-      a[j] += 1e-7;
-      b[j] -= 1e-7;
-      J.col(j) = (error(b) - error(a)) / 2e-7;
-    }
-    const double lambda = std::min(1e-2, e.norm());
-    const Eigen::Matrix<double, 6, 1> dq =
-        (J.transpose() * J + lambda * lambda * Eigen::Matrix<double, 6, 6>::Identity())
-            .ldlt()
-            .solve(J.transpose() * e);
-    for (int j = 0; j < 6; ++j) q[j] += std::clamp(dq[j], -0.3, 0.3);
-  }
-  return error(q).norm() < 1e-13;
-}
-
 TEST(Ur, SolutionSetsAreCompleteAgainstSampledSolutions) {
   for (const Robot& robot : ur_robots()) {
     std::mt19937 rng(12);
@@ -214,18 +171,8 @@ TEST(Ur, SolutionSetsAreCompleteAgainstSampledSolutions) {
       if (std::abs(std::sin(q[4])) < 0.05 || std::abs(std::sin(q[2])) < 0.05) continue;
       ++poses;
       const Eigen::Isometry3d T = forward_kinematics(robot, q);
-      const auto solutions = inverse_kinematics(robot, T);
-      for (int seed = 0; seed < 24; ++seed) {
-        Joints x;
-        for (double& v : x) v = angle(rng);
-        if (!numerical_ik(robot, T, x)) continue;
-        ++found;
-        double nearest = 1e9;
-        for (const Joints& s : solutions) {
-          if (is_valid(s)) nearest = std::min(nearest, max_joint_difference(s, x));
-        }
-        EXPECT_LT(nearest, 1e-6) << robot.name << " sample " << sample << " seed " << seed;
-      }
+      found += solepath::test::expect_numerical_solutions_among(
+          robot, T, inverse_kinematics(robot, T), rng, 24, "sample " + std::to_string(sample));
     }
     EXPECT_GT(poses, 30) << robot.name;
     EXPECT_GT(found, 10 * poses) << robot.name;
