@@ -1,5 +1,6 @@
 // What the closed-form IK tests of both arm classes (test_opw.cpp, test_ur.cpp) check with: joint
-// comparisons, an independent numerical IK, and the completeness check built on it.
+// comparisons, a DH reference transform, an independent numerical IK, and the completeness check
+// built on it.
 #pragma once
 
 #include "solepath/kinematics/robot.hpp"
@@ -42,6 +43,16 @@ inline std::string to_text(const kinematics::Joints& q) {
   out << std::setprecision(17) << "{" << q[0] << ", " << q[1] << ", " << q[2] << ", " << q[3]
       << ", " << q[4] << ", " << q[5] << "}";
   return out.str();
+}
+
+/// A standard Denavit-Hartenberg link transform, written out independently of the library's
+/// kinematics, for reference forward kinematics in the tests.
+inline Eigen::Matrix4d dh(double theta, double d, double a, double alpha) {
+  const double ct = std::cos(theta), st = std::sin(theta), ca = std::cos(alpha),
+               sa = std::sin(alpha);
+  Eigen::Matrix4d A;
+  A << ct, -st * ca, st * sa, a * ct, st, ct * ca, -ct * sa, a * st, 0, sa, ca, d, 0, 0, 0, 1;
+  return A;
 }
 
 /// Damped least squares from a starting joint vector, with a numerical Jacobian: an IK solver that

@@ -109,13 +109,7 @@ struct PaperArm {
   double a1 = 150, d1 = 300, a2 = 260, a3 = 60, d4 = 260, d7 = 195;
 };
 
-Eigen::Matrix4d dh(double theta, double d, double a, double alpha) {
-  const double ct = std::cos(theta), st = std::sin(theta), ca = std::cos(alpha),
-               sa = std::sin(alpha);
-  Eigen::Matrix4d A;
-  A << ct, -st * ca, st * sa, a * ct, st, ct * ca, -ct * sa, a * st, 0, sa, ca, d, 0, 0, 0, 1;
-  return A;
-}
+using solepath::test::dh;
 
 // DH table consistent with the paper's R03 (Eq. 16) and R36 = Rz(t4) Ry(t5) Rz(t6) (Eq. 18).
 Eigen::Isometry3d paper_fk(const PaperArm& p, const Joints& t) {

@@ -39,14 +39,7 @@ std::vector<Robot> ur_robots() {
 using solepath::test::is_valid;
 using solepath::test::max_joint_difference;
 
-// Standard DH link transform, written out independently of ur.cpp.
-Eigen::Matrix4d dh(double theta, double d, double a, double alpha) {
-  const double ct = std::cos(theta), st = std::sin(theta), ca = std::cos(alpha),
-               sa = std::sin(alpha);
-  Eigen::Matrix4d A;
-  A << ct, -st * ca, st * sa, a * ct, st, ct * ca, -ct * sa, a * st, 0, sa, ca, d, 0, 0, 0, 1;
-  return A;
-}
+using solepath::test::dh;
 
 Eigen::Isometry3d dh_chain(const UrParameters& p, const Joints& q) {
   const double h = pi / 2;
