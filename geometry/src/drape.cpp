@@ -67,7 +67,8 @@ void SurfacePatches::build() const {
 }
 
 Eigen::Vector3d SurfacePatches::mean_normal(int face, const Eigen::Vector3d& point,
-                                            const Eigen::Vector3d& up, double radius) const {
+                                            const Eigen::Vector3d& up, double radius,
+                                            const Eigen::Vector3d* wall_facing) const {
   std::call_once(built_, [this] { build(); });
   const auto& V = mesh_->vertices;
   const auto& T = mesh_->triangles;
@@ -81,13 +82,15 @@ Eigen::Vector3d SurfacePatches::mean_normal(int face, const Eigen::Vector3d& poi
     int face;
     double sign;
   };
-  std::vector<Entry> stack = {{face, area_normal(face).dot(up) < 0 ? -1.0 : 1.0}};
+  const Eigen::Vector3d& seed_toward = wall_facing ? *wall_facing : up;
+  std::vector<Entry> stack = {{face, area_normal(face).dot(seed_toward) < 0 ? -1.0 : 1.0}};
   std::unordered_set<int> seen = {face};
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), wall_sum = Eigen::Vector3d::Zero();
   while (!stack.empty()) {
     const Entry e = stack.back();
     stack.pop_back();
-    sum += e.sign * area_normal(e.face);
+    const Eigen::Vector3d oriented = e.sign * area_normal(e.face);
+    (wall_facing && oriented.dot(up) <= 0 ? wall_sum : sum) += oriented;
     const Eigen::Vector3i& t = T[e.face];
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
@@ -107,13 +110,16 @@ Eigen::Vector3d SurfacePatches::mean_normal(int face, const Eigen::Vector3d& poi
       while (u[ia] != a) ++ia;
       const bool same_direction = u[(ia + 1) % 3] == b;  // a -> b in both: wound against
       const double sign = same_direction ? -e.sign : e.sign;
-      if (sign * area_normal(neighbour).dot(up) <= 0) continue;  // faces away from the tool
+      const Eigen::Vector3d oriented = sign * area_normal(neighbour);
+      const bool crossed = oriented.dot(up) > 0 || (wall_facing && oriented.dot(*wall_facing) > 0);
+      if (!crossed) continue;  // faces away from the tool (and from a wall's ray)
       if (distance_to_triangle(point, V[u[0]], V[u[1]], V[u[2]]) > radius) continue;
       seen.insert(neighbour);
       stack.push_back({neighbour, sign});
     }
   }
-  return sum.normalized();
+  // A wall point takes the mean of the floor and top around it; only the wall when none is in reach.
+  return (sum.squaredNorm() > 0 ? sum : wall_sum).normalized();
 }
 
 std::optional<SurfacePoint> drape_point(const RayCaster& caster, const SurfacePatches& patches,
@@ -184,6 +190,28 @@ std::optional<SurfacePoint> drape_point(const RayCaster& caster, const SurfacePa
   const double residual = std::sqrt(squared / offsets_sole.size());
   if (residual > 0.01 * normal_radius) return patch_mean();
   out.normal = frame.T_mesh_sole.linear() * Eigen::Vector3d(-q[1], -q[2], 1).normalized();
+  return out;
+}
+
+std::optional<SurfacePoint> wall_point(const RayCaster& caster, const SurfacePatches& patches,
+                                       const SoleFrame& frame, const Eigen::Vector2d& from_xy,
+                                       const Eigen::Vector2d& direction_xy, double z_sole,
+                                       double reach, double normal_radius) {
+  const Eigen::Vector3d origin = frame.T_mesh_sole * Eigen::Vector3d(from_xy.x(), from_xy.y(), z_sole);
+  const Eigen::Vector3d direction =
+      frame.T_mesh_sole.linear() * Eigen::Vector3d(direction_xy.x(), direction_xy.y(), 0);
+  const RayHit hit = caster.first_hit(origin, direction, reach);
+  if (!hit.hit) return std::nullopt;
+  // The wall faces the ray's origin, whatever the file's winding says.
+  SurfacePoint out{hit.point, hit.face_normal, hit.face_normal.dot(direction) > 0};
+  if (out.flipped) out.normal = -out.normal;
+  if (normal_radius <= 0) return out;
+  // The tool meets a wall point as it meets the surface around it: the normal is the mean of the
+  // faces within the radius that face the tool (the floor and the top the wall joins, reached
+  // across the wall), the wall's own only when no such face is in reach.
+  const Eigen::Vector3d up = frame.T_mesh_sole.linear().col(2);
+  const Eigen::Vector3d facing = -direction.normalized();
+  out.normal = patches.mean_normal(hit.triangle, hit.point, up, normal_radius, &facing);
   return out;
 }
 

@@ -25,8 +25,10 @@ class SurfacePatches {
   /// neighbour, so the file's winding does not matter). A side wall, an undercut and an upper the
   /// ball reaches over an edge face away from the tool or are not connected within the ball, so
   /// they do not count; a tread's drafted lug walls do. `up`: unit, the sole's +z in the mesh frame.
+  /// `wall_facing` (unit, toward a wall's ray origin, or null): `face` is on a wall and oriented
+  /// toward it; faces facing it are crossed too, but only the tool-facing ones are averaged.
   Eigen::Vector3d mean_normal(int face, const Eigen::Vector3d& point, const Eigen::Vector3d& up,
-                              double radius) const;
+                              double radius, const Eigen::Vector3d* wall_facing = nullptr) const;
 
  private:
   void build() const;
@@ -50,5 +52,15 @@ struct SurfacePoint {
 std::optional<SurfacePoint> drape_point(const RayCaster& caster, const SurfacePatches& patches,
                                         const SoleFrame& frame, const Eigen::Vector2d& xy_sole,
                                         double start_z_sole, double normal_radius);
+
+/// A point on a wall of the surface that no ray along -z reaches (a vertical or undercut step: a
+/// lug's flank, a heel breast): the first hit of a horizontal ray of the sole frame from
+/// (`from_xy`, `z_sole`) along `direction_xy` (unit), within `reach` mm. The normal over
+/// normal_radius: the mean of the tool-facing faces around it (mean_normal's `wall_facing`; 0:
+/// the hit face's normal, turned toward the origin). nullopt when the ray meets nothing within reach.
+std::optional<SurfacePoint> wall_point(const RayCaster& caster, const SurfacePatches& patches,
+                                       const SoleFrame& frame, const Eigen::Vector2d& from_xy,
+                                       const Eigen::Vector2d& direction_xy, double z_sole,
+                                       double reach, double normal_radius);
 
 }  // namespace solepath::geometry::detail

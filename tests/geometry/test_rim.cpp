@@ -199,5 +199,57 @@ TEST_F(RimOnPrism, PaperFramesAreRightHandedWithoutFlipsOnAConvexLoop) {
   }
 }
 
+// A vertical step in the surface (a lug's flank, a heel breast) is where no ray along -z lands:
+// the rim climbs the wall there, and the resampled points must follow it up, equally spaced.
+TEST(ResampleOverAStep, ClimbsTheWallWithEqualChords) {
+  constexpr double low = 10, high = 20;  // the wall is 10 mm: two or three 4 mm chords
+  const TriMesh slab = test::stepped_slab(200, 80, low, high);
+  double volume = 0;  // outward winding: positive
+  for (const auto& t : slab.triangles) {
+    volume += slab.vertices[t[0]].dot(slab.vertices[t[1]].cross(slab.vertices[t[2]])) / 6;
+  }
+  ASSERT_NEAR(volume, 80 * 100 * (low + high), 1e-6);
+  RayCaster caster(share(slab));
+  OrientOptions orient_options;
+  orient_options.up = "+z";
+  orient_options.toe = "+x";
+  const SoleFrame frame = orient(caster.mesh(), orient_options);
+  const Rim rim = extract_rim(caster, frame, {});
+  for (const double radius : {0.0, 3.0}) {
+    ResampleOptions options;
+    options.normal_radius_mm = radius;
+    const RimPath path = resample(rim, caster, frame, options);
+    const std::size_t n = path.points.size();
+    ASSERT_GT(n, 100u);
+    double lo = INFINITY, hi = 0;
+    int on_rising = 0, on_falling = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector3d m = path.points[i];  // the mesh frame has the sole's axes here
+      const double d = (path.points[(i + 1) % n] - m).norm();
+      lo = std::min(lo, d);
+      hi = std::max(hi, d);
+      // On the inset outline (5 mm inside the 200 x 80 edge) and on the surface: a top, or the wall.
+      ASSERT_NEAR(std::max(std::abs(m.x()) - 95, std::abs(m.y()) - 35), 0, tol::geometry_mm) << i;
+      const bool on_wall = std::abs(m.x()) < tol::geometry_mm && m.z() > low + 1e-3 && m.z() < high - 1e-3;
+      if (!on_wall) {
+        ASSERT_NEAR(m.z(), m.x() < 0 ? low : high, tol::geometry_mm) << "point " << i << " x " << m.x();
+        continue;
+      }
+      (m.y() < 0 ? on_rising : on_falling) += 1;
+      // The wall point's normal: the tops' (+z) where the floor or the top lies within the radius,
+      // the wall's own (-x, toward the low side) where neither does or with no radius.
+      const bool top_in_reach = radius > 0 && (m.z() - low < radius || high - m.z() < radius);
+      const Eigen::Vector3d expected = top_in_reach ? Eigen::Vector3d(0, 0, 1) : Eigen::Vector3d(-1, 0, 0);
+      EXPECT_LT(std::atan2(path.normals[i].cross(expected).norm(), path.normals[i].dot(expected)), 1e-9)
+          << "wall point " << i << " at z " << m.z() << ": " << path.normals[i].transpose();
+    }
+    // The path runs +x along y = -35 (up the wall) and -x along y = +35 (down it): 10 mm of wall
+    // at a chord of about 4 mm holds two points each way.
+    EXPECT_GE(on_rising, 2) << "radius " << radius;
+    EXPECT_GE(on_falling, 2) << "radius " << radius;
+    EXPECT_LT((hi - lo) / lo, 1e-6) << "chords " << lo << " .. " << hi << " mm, radius " << radius;
+  }
+}
+
 }  // namespace
 }  // namespace solepath::geometry

@@ -10,6 +10,7 @@
 #include <map>
 #include <numbers>
 #include <numeric>
+#include <optional>
 #include <set>
 
 namespace solepath::test {
@@ -110,6 +111,37 @@ class BootSurface {
     return sum.normalized();
   }
 
+  // At a point on a wall (a step no ray along -z reaches; the path climbs it): the mean over the
+  // tool-facing faces within `radius` connected to the point across any face - the floor and the
+  // top the wall joins. Nullopt when none is in reach.
+  std::optional<Eigen::Vector3d> floor_and_top_normal(const Eigen::Vector3d& p, const Eigen::Vector3d& up,
+                                                      double radius) const {
+    const int start = nearest_face(p);
+    std::set<int> patch = {start};
+    std::vector<int> open = {start};
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    while (!open.empty()) {
+      const int f = open.back();
+      open.pop_back();
+      if (area_normal(f).dot(up) > 0) sum += area_normal(f);
+      for (int k = 0; k < 3; ++k) {
+        const int a = mesh_.f[f][k], b = mesh_.f[f][(k + 1) % 3];
+        for (int g : edge_faces_.at({std::min(a, b), std::max(a, b)})) {
+          if (patch.count(g) || distance(p, g) > radius) continue;
+          patch.insert(g);
+          open.push_back(g);
+        }
+      }
+    }
+    if (sum.squaredNorm() == 0) return std::nullopt;
+    return sum.normalized();
+  }
+
+  // Steep: the face nearest p stands within 5 deg of vertical.
+  bool on_wall(const Eigen::Vector3d& p, const Eigen::Vector3d& up) const {
+    return std::abs(area_normal(nearest_face(p)).normalized().dot(up)) < std::sin(5 * std::numbers::pi / 180);
+  }
+
  private:
   const ObjMesh& mesh_;
   std::map<std::pair<int, int>, std::vector<int>> edge_faces_;
@@ -164,13 +196,18 @@ TEST(BootRim, ClosedPathOnTheOutsoleWithTheNormalsOfItsSurfaceOver5mm) {
   for (const auto& v : mesh.v) lowest_y = std::min(lowest_y, v.y());
 
   double worst_distance = 0, highest_above_lowest = 0, widest_jump = 0;
+  int wall_points = 0;
   std::vector<double> errors, chords;
   for (std::size_t i = 0; i < path.size(); ++i) {
     const Eigen::Vector3d& p = path[i].p;
     const Eigen::Vector3d& n = path[i].n;
     worst_distance = std::max(worst_distance, surface.distance(p, surface.nearest_face(p)));
     highest_above_lowest = std::max(highest_above_lowest, p.y() - lowest_y);
-    const double error = angle_deg(n, surface.mean_normal(p, up, 5.0));
+    // The path climbs the walls of steps in the tread (a few points): there the normal is the
+    // floor's and the top's around the point, as docs/stages/resample.md says.
+    const auto wall_normal = surface.on_wall(p, up) ? surface.floor_and_top_normal(p, up, 5.0) : std::nullopt;
+    if (wall_normal) ++wall_points;
+    const double error = angle_deg(n, wall_normal ? *wall_normal : surface.mean_normal(p, up, 5.0));
     errors.push_back(error);
     EXPECT_LT(error, 10.0) << "point " << i << " at (" << p.transpose() << ") mm: normal " << n.transpose();
     const PathRow& next = path[(i + 1) % path.size()];
@@ -184,6 +221,10 @@ TEST(BootRim, ClosedPathOnTheOutsoleWithTheNormalsOfItsSurfaceOver5mm) {
   const double mean_chord = std::accumulate(chords.begin(), chords.end(), 0.0) / chords.size();
   EXPECT_LT(chords.back(), 1.5 * mean_chord) << "the loop closes";
   EXPECT_GT(chords.back(), 0.5 * mean_chord) << "the last point is not a copy of the first";
+  // Equal chords within 5 % on a real mesh with steps (issue 4): max - min over the mean.
+  const auto [shortest, longest] = std::minmax_element(chords.begin(), chords.end());
+  EXPECT_LT((*longest - *shortest) / mean_chord, 0.05)
+      << "chords from " << *shortest << " to " << *longest << " mm";
   const auto record = [&](const char* key, double value) { RecordProperty(key, std::to_string(value)); };
   record("worst_distance_mm", worst_distance);
   record("normal_error_median_deg", percentile(errors, 0.5));
@@ -194,7 +235,8 @@ TEST(BootRim, ClosedPathOnTheOutsoleWithTheNormalsOfItsSurfaceOver5mm) {
             << " mm, normal error median " << percentile(errors, 0.5) << " p90 "
             << percentile(errors, 0.9) << " max " << percentile(errors, 1.0)
             << " deg, neighbour jump up to " << widest_jump << " deg, up to "
-            << highest_above_lowest << " mm above the lowest point\n";
+            << highest_above_lowest << " mm above the lowest point, " << wall_points
+            << " on walls, chords " << *shortest << " to " << *longest << " mm\n";
 }
 
 // Issue 5's done-when on the boot: kuka_kr6_r700, automatic placement, every point on one branch
