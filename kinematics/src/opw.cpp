@@ -15,7 +15,9 @@
 // Speed (issue 5: all 8 solutions in at most 0.25 us): every angle is computed once and shared.
 // The sines and cosines the wrist needs (of m1 and of m2 + m3) come from the arm-plane geometry
 // by angle-sum identities, not from sin/cos calls, and the flipped wrist is the unflipped one
-// turned by half a turn, so the 8 solutions cost 2 + 2 x 3 + 4 x 3 inverse trigonometric calls.
+// turned by half a turn, so the 8 solutions cost 2 + 2 x 3 + 4 x 3 inverse trigonometric calls,
+// and those run in three batches of independent ones, two lanes at a time (fast_atan2_n); each
+// divisor is inverted once; the function is compiled for x86-64-v3 too (SOLEPATH_IK_CLONES).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -64,8 +66,8 @@ Eigen::Isometry3d opw_forward(const OpwParameters& p, const Joints& m) noexcept 
   return T;
 }
 
-int opw_inverse(const OpwParameters& p, const Eigen::Isometry3d& T_base_flange,
-                std::array<Joints, 8>& out) noexcept {
+SOLEPATH_IK_CLONES int opw_inverse(const OpwParameters& p, const Eigen::Isometry3d& T_base_flange,
+                                   std::array<Joints, 8>& out) noexcept {
   const Eigen::Matrix3d& R = T_base_flange.linear();
   const Eigen::Vector3d t = T_base_flange.translation();
   const double Cx = t.x() - p.c4 * R(0, 2);  // wrist centre
@@ -78,29 +80,41 @@ int opw_inverse(const OpwParameters& p, const Eigen::Isometry3d& T_base_flange,
   const double b2 = p.b * p.b;
   if (!(rho2 >= b2 * (1 - kReachSlack))) return 0;  // also rejects NaN input
   const double r = std::sqrt(std::max(rho2 - b2, 0.0));
-  const double azimuth = fast_atan2(Cy, Cx);
-  const double beta_front = fast_atan2(p.b, r);
+  const double k2 = p.a2 * p.a2 + p.c3 * p.c3;
+  const double k = std::sqrt(k2);
+  const double w = Cz - p.c1;  // height of the wrist centre above axis 2
+
+  // The atan2 calls run in three batches of independent ones (fast_atan2_n): the shoulder's,
+  // then the arm plane's of both shoulders, then the wrist's of all four arm solutions.
+  double shoulder_y[4] = {Cy, p.b, p.a2, 0}, shoulder_x[4] = {Cx, r, p.c3, 1}, shoulder_angle[4];
+  fast_atan2_n(shoulder_y, shoulder_x, shoulder_angle);
+  const double azimuth = shoulder_angle[0], beta_front = shoulder_angle[1], psi3 = shoulder_angle[2];
   // atan2(b, -r) = pi - atan2(b, r) for b >= 0, and -pi - atan2(b, r) for b < 0.
   const double beta_back = (p.b >= 0 ? kPi : -kPi) - beta_front;
 
-  const double k2 = p.a2 * p.a2 + p.c3 * p.c3;
-  const double k = std::sqrt(k2);
-  const double psi3 = fast_atan2(p.a2, p.c3);
-  const double w = Cz - p.c1;  // height of the wrist centre above axis 2
-
+  // Divisions are the IK's slowest arithmetic after the atan2 calls: each divisor is inverted once.
+  const double inv_rho2 = 1 / rho2, inv_two_c2k = 1 / (2 * p.c2 * k);
+  struct Arm {  // per shoulder: what the elbow and wrist solutions share
+    double q1, c1, s1, none, sin_gamma, c2_k_cos;
+    bool planar_ok;
+    double cos_phi, sin_phi, cos_theta, sin_theta;
+    double M00, M02, M10, M12, M20, M22;  // rows of M = Rz(-q1) R
+  };
+  Arm arms[2];
+  double plane_y[8] = {}, plane_x[8] = {1, 1, 1, 1, 1, 1, 1, 1}, plane_angle[8];
   int written = 0;
   for (int shoulder = 0; shoulder < 2; ++shoulder) {
+    Arm& arm = arms[shoulder];
     const double cx1 = shoulder == 0 ? r : -r;
-    const double q1 = azimuth - (shoulder == 0 ? beta_front : beta_back);
-    double c1, s1;
+    arm.q1 = azimuth - (shoulder == 0 ? beta_front : beta_back);
     if (rho2 > 0) {
       // cos and sin of azimuth - beta, from cos/sin azimuth = (Cx, Cy)/rho, cos/sin beta =
       // (cx1, b)/rho.
-      c1 = (Cx * cx1 + Cy * p.b) / rho2;
-      s1 = (Cy * cx1 - Cx * p.b) / rho2;
+      arm.c1 = (Cx * cx1 + Cy * p.b) * inv_rho2;
+      arm.s1 = (Cy * cx1 - Cx * p.b) * inv_rho2;
     } else {  // wrist centre on axis 1 (b = 0): q1 is a free choice, take it as computed
-      c1 = std::cos(q1);
-      s1 = std::sin(q1);
+      arm.c1 = std::cos(arm.q1);
+      arm.s1 = std::sin(arm.q1);
     }
 
     // Arm plane: (u, w) from axis 2 to the wrist centre, u along the shoulder's x axis, w up.
@@ -111,77 +125,104 @@ int opw_inverse(const OpwParameters& p, const Eigen::Isometry3d& T_base_flange,
     // 1 + cos gamma = (L - |c2 - k|)(L + |c2 - k|) / (2 c2 k): no cancellation near the stretched
     // or folded arm (for c2 = k, folded puts the wrist centre on axis 2, L -> 0).
     const double L = std::sqrt(L2);
-    const double two_c2k = 2 * p.c2 * k;
-    const double one_minus = (p.c2 + k - L) * (p.c2 + k + L) / two_c2k;
+    const double one_minus = (p.c2 + k - L) * (p.c2 + k + L) * inv_two_c2k;
     const double d_ck = std::abs(p.c2 - k);
-    const double one_plus = (L - d_ck) * (L + d_ck) / two_c2k;
+    const double one_plus = (L - d_ck) * (L + d_ck) * inv_two_c2k;
     // Out of reach: the solutions are computed anyway and made NaN by adding `none` (no branch
     // on it; which poses are reachable is as random as the poses).
     const bool reachable = one_minus >= -kReachSlack && one_plus >= -kReachSlack;
-    const double none = reachable ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+    arm.none = reachable ? 0.0 : std::numeric_limits<double>::quiet_NaN();
     written += reachable ? 4 : 0;
     const double om = std::max(one_minus, 0.0), op = std::max(one_plus, 0.0);
     const double cos_gamma = (op - om) / 2;
-    const double sin_gamma = std::sqrt(om * op);  // of |gamma|
-    const double gamma = 2 * fast_atan2(std::sqrt(om), std::sqrt(op));
+    arm.sin_gamma = std::sqrt(om * op);  // of |gamma|
     // c2 + k cos gamma and c2 cos gamma + k, each from the side of 1 +- cos gamma that is small.
     const bool folded = cos_gamma < 0;
-    const double c2_k_cos = folded ? (p.c2 - k) + k * op : (p.c2 + k) - k * om;
+    arm.c2_k_cos = folded ? (p.c2 - k) + k * op : (p.c2 + k) - k * om;
     const double c2_cos_k = folded ? (k - p.c2) + p.c2 * op : (p.c2 + k) - p.c2 * om;
-    // delta: the angle at axis 2 between the upper arm and the line to the wrist centre.
-    const double delta = fast_atan2(k * sin_gamma, c2_k_cos);
-    const double A = fast_atan2(u, w);  // direction of the wrist centre from axis 2, from vertical
+    // gamma / 2, delta (the angle at axis 2 between the upper arm and the line to the wrist
+    // centre) and A (the direction of the wrist centre from axis 2, from vertical).
+    const int at = 3 * shoulder;
+    plane_y[at] = std::sqrt(om), plane_x[at] = std::sqrt(op);
+    plane_y[at + 1] = k * arm.sin_gamma, plane_x[at + 1] = arm.c2_k_cos;
+    plane_y[at + 2] = u, plane_x[at + 2] = w;
 
     // m23 = A - psi3 + sigma (|gamma| - |delta|): cos/sin of A - psi3 and of |gamma| - |delta|
     // (the latter from the triangle: (c2 cos gamma + k, c2 sin gamma) / L, normalised).
-    double cos_phi = 1, sin_phi = 0, cos_theta = 1, sin_theta = 0;
-    const bool planar_ok = L > 0;  // L = 0: wrist centre on axis 2 (c2 = k, folded), q2 free
-    if (planar_ok) {
-      cos_phi = (w * p.c3 + u * p.a2) / (L * k);
-      sin_phi = (u * p.c3 - w * p.a2) / (L * k);
-      const double norm = std::sqrt(c2_cos_k * c2_cos_k + p.c2 * p.c2 * sin_gamma * sin_gamma);
-      cos_theta = c2_cos_k / norm;
-      sin_theta = p.c2 * sin_gamma / norm;
+    arm.cos_phi = 1, arm.sin_phi = 0, arm.cos_theta = 1, arm.sin_theta = 0;
+    arm.planar_ok = L > 0;  // L = 0: wrist centre on axis 2 (c2 = k, folded), q2 free
+    if (arm.planar_ok) {
+      const double inv_Lk = 1 / (L * k);
+      arm.cos_phi = (w * p.c3 + u * p.a2) * inv_Lk;
+      arm.sin_phi = (u * p.c3 - w * p.a2) * inv_Lk;
+      const double inv_norm =
+          1 / std::sqrt(c2_cos_k * c2_cos_k + p.c2 * p.c2 * arm.sin_gamma * arm.sin_gamma);
+      arm.cos_theta = c2_cos_k * inv_norm;
+      arm.sin_theta = p.c2 * arm.sin_gamma * inv_norm;
     }
+    arm.M00 = arm.c1 * R(0, 0) + arm.s1 * R(1, 0), arm.M02 = arm.c1 * R(0, 2) + arm.s1 * R(1, 2);
+    arm.M10 = -arm.s1 * R(0, 0) + arm.c1 * R(1, 0), arm.M12 = -arm.s1 * R(0, 2) + arm.c1 * R(1, 2);
+    arm.M20 = R(2, 0), arm.M22 = R(2, 2);
+  }
+  fast_atan2_n(plane_y, plane_x, plane_angle);
 
-    // Rows of M = Rz(-q1) R.
-    const double M00 = c1 * R(0, 0) + s1 * R(1, 0), M02 = c1 * R(0, 2) + s1 * R(1, 2);
-    const double M10 = -s1 * R(0, 0) + c1 * R(1, 0), M12 = -s1 * R(0, 2) + c1 * R(1, 2);
-    const double M20 = R(2, 0), M22 = R(2, 2);
-
+  struct Wrist {
+    double q2, q3, s5;
+  };
+  Wrist wrists[4];
+  double wrist_y[12], wrist_x[12], wrist_angle[12];
+  for (int shoulder = 0; shoulder < 2; ++shoulder) {
+    const Arm& arm = arms[shoulder];
+    const double gamma = 2 * plane_angle[3 * shoulder];
+    const double delta = plane_angle[3 * shoulder + 1], A = plane_angle[3 * shoulder + 2];
     for (int elbow = 0; elbow < 2; ++elbow) {
       // Elbow up: axis 3 above the shoulder-to-wrist line. In front that is gamma > 0; behind,
       // the arm plane is seen mirrored, so the sign swaps (see configuration_index).
       const double sigma = (elbow == 0) == (shoulder == 0) ? 1.0 : -1.0;
-      const double q2 = A - sigma * delta;
-      const double q3 = sigma * gamma - psi3;
+      Wrist& wrist = wrists[2 * shoulder + elbow];
+      wrist.q2 = A - sigma * delta;
+      wrist.q3 = sigma * gamma - psi3;
       double c23, s23;
-      if (planar_ok) {
-        const double st = sigma * sin_theta;
-        c23 = cos_phi * cos_theta - sin_phi * st;
-        s23 = sin_phi * cos_theta + cos_phi * st;
+      if (arm.planar_ok) {
+        const double st = sigma * arm.sin_theta;
+        c23 = arm.cos_phi * arm.cos_theta - arm.sin_phi * st;
+        s23 = arm.sin_phi * arm.cos_theta + arm.cos_phi * st;
       } else {
-        c23 = std::cos(q2 + q3);
-        s23 = std::sin(q2 + q3);
+        c23 = std::cos(wrist.q2 + wrist.q3);
+        s23 = std::sin(wrist.q2 + wrist.q3);
       }
       // W = Ry(-m23) M = Rz(q4) Ry(q5) Rz(q6); the entries the ZYZ angles need.
-      const double W02 = c23 * M02 - s23 * M22, W12 = M12, W22 = s23 * M02 + c23 * M22;
-      const double W00 = c23 * M00 - s23 * M20, W10 = M10, W20 = s23 * M00 + c23 * M20;
+      const double W02 = c23 * arm.M02 - s23 * arm.M22, W12 = arm.M12, W22 = s23 * arm.M02 + c23 * arm.M22;
+      const double W00 = c23 * arm.M00 - s23 * arm.M20, W10 = arm.M10, W20 = s23 * arm.M00 + c23 * arm.M20;
       const double s5 = std::sqrt(W02 * W02 + W12 * W12);
-      const double q5 = fast_atan2(s5, W22);
-      double q4 = 0, c4 = 1, s4 = 0;
+      wrist.s5 = s5;
+      double c4 = 1, s4 = 0;
       if (s5 > kWristEpsilon) {
-        q4 = fast_atan2(W12, W02);
-        c4 = W02 / s5;
-        s4 = W12 / s5;
+        const double inv_s5 = 1 / s5;
+        c4 = W02 * inv_s5;
+        s4 = W12 * inv_s5;
       }
       // q6 from the residual Ry(-q5) Rz(-q4) W = Rz(q6): it absorbs any error of q4 near the
       // singularity, so FK(IK) round-trips to rounding there too.
-      const double s6 = -s4 * W00 + c4 * W10;
-      const double c6 = W22 * (c4 * W00 + s4 * W10) - s5 * W20;
-      const double q6 = fast_atan2(s6, c6);
+      const int at = 3 * (2 * shoulder + elbow);
+      wrist_y[at] = s5, wrist_x[at] = W22;
+      wrist_y[at + 1] = W12, wrist_x[at + 1] = W02;
+      wrist_y[at + 2] = -s4 * W00 + c4 * W10, wrist_x[at + 2] = W22 * (c4 * W00 + s4 * W10) - s5 * W20;
+    }
+  }
+  fast_atan2_n(wrist_y, wrist_x, wrist_angle);
 
-      const int index = 4 * shoulder + 2 * elbow;
+  for (int shoulder = 0; shoulder < 2; ++shoulder) {
+    const Arm& arm = arms[shoulder];
+    const double q1 = arm.q1, none = arm.none;
+    for (int elbow = 0; elbow < 2; ++elbow) {
+      const int solution = 2 * shoulder + elbow;
+      const Wrist& wrist = wrists[solution];
+      const double q5 = wrist_angle[3 * solution];
+      const double q4 = wrist.s5 > kWristEpsilon ? wrist_angle[3 * solution + 1] : 0.0;
+      const double q6 = wrist_angle[3 * solution + 2];
+      const double q2 = wrist.q2, q3 = wrist.q3;
+      const int index = 2 * solution;
       out[index] = {q1 + none, q2 + none, q3 + none, q4 + none, q5 + none, q6 + none};
       out[index + 1] = {q1 + none, q2 + none, q3 + none, q4 + kPi + none, -q5 + none,
                         q6 + kPi + none};

@@ -128,8 +128,8 @@ Eigen::Isometry3d forward_kinematics(const Robot& robot, const Joints& q) noexce
                                                      : detail::opw_forward(robot.opw, m);
 }
 
-std::array<Joints, 8> inverse_kinematics(const Robot& robot,
-                                         const Eigen::Isometry3d& T_base_flange) noexcept {
+SOLEPATH_IK_CLONES std::array<Joints, 8> inverse_kinematics(
+    const Robot& robot, const Eigen::Isometry3d& T_base_flange) noexcept {
   std::array<Joints, 8> solutions;
   Joints none;
   none.fill(std::numeric_limits<double>::quiet_NaN());
@@ -138,10 +138,17 @@ std::array<Joints, 8> inverse_kinematics(const Robot& robot,
                           ? detail::ur_inverse(robot.ur, T_base_flange, solutions)
                           : detail::opw_inverse(robot.opw, T_base_flange, solutions);
   if (written == 0) return solutions;
-  for (Joints& s : solutions) {
-    for (int i = 0; i < 6; ++i) {  // NaN (no solution) stays NaN
-      // sign is +-1, so dividing by it is multiplying by it.
-      s[i] = detail::wrap_near((s[i] + robot.offsets[i]) * robot.signs[i]);
+  // sign is +-1, so dividing by it is multiplying by it. NaN (no solution) stays NaN.
+  auto convert = [&robot](double q, int i) { return detail::wrap_near((q + robot.offsets[i]) * robot.signs[i]); };
+  // OPW solutions 2j and 2j + 1 differ only in the wrist (the flip): their arm joints once.
+  const int shared = robot.kinematic_class == KinematicClass::ur ? 0 : 3;
+  for (int j = 0; j < 8; j += 2) {
+    Joints& s = solutions[j];
+    Joints& flipped = solutions[j + 1];
+    for (int i = 0; i < shared; ++i) flipped[i] = s[i] = convert(s[i], i);
+    for (int i = shared; i < 6; ++i) {
+      s[i] = convert(s[i], i);
+      flipped[i] = convert(flipped[i], i);
     }
   }
   return solutions;
