@@ -1,5 +1,8 @@
 #include "solepath/geometry/stages.hpp"
+#include "solepath/geometry/tool_body.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -34,6 +37,23 @@ void FramesOptions::validate() const {
   }
   if (method == "paper" && smooth_mm != 0) {
     throw std::invalid_argument("smooth_mm applies to method 'surface' only");
+  }
+  if (!std::isfinite(clear_body_mm) || clear_body_mm < 0 || clear_body_mm > 1000) {
+    throw std::invalid_argument("clear_body_mm = " + std::to_string(clear_body_mm) +
+                                ": must be 0..1000");
+  }
+  if (method == "paper" && clear_body_mm != 0) {
+    throw std::invalid_argument("clear_body_mm applies to method 'surface' only");
+  }
+  if (clear_body_mm > 0) {
+    if (!std::isfinite(body_radius_mm) || body_radius_mm < 0 || !std::isfinite(nozzle_length_mm) ||
+        nozzle_length_mm < 0 || !std::isfinite(body_length_mm) ||
+        (body_radius_mm > 0 && !(body_length_mm > 0))) {
+      throw std::invalid_argument("clear_body_mm needs a valid tool body (body_radius_mm = " +
+                                  std::to_string(body_radius_mm) + ", body_length_mm = " +
+                                  std::to_string(body_length_mm) + ", nozzle_length_mm = " +
+                                  std::to_string(nozzle_length_mm) + ")");
+    }
   }
 }
 
@@ -76,7 +96,152 @@ std::vector<Eigen::Vector3d> smoothed_normals(const RimPath& path, double sigma)
   return out;
 }
 
-ToolPath surface_frames(const RimPath& path, const SoleFrame& frame, const FramesOptions& options) {
+// ---- leaning the tool axis so that the gun's body clears the sole (clear_body_mm) ------------
+
+// The body tested here is a little larger than export's (docs/safety.md): the leans are chosen
+// at the path points, and export also checks the moves between them and casts its own rays.
+constexpr double kBodyMarginMm = 1.5;       // added to the radius
+constexpr double kNozzleMarginMm = 1.5;     // taken off the nozzle (the body starts nearer)
+constexpr double kLeanStepDeg = 2.5;        // the lean searched in these steps...
+constexpr double kMaxLeanDeg = 60;          // ...up to this (frames' own lead and tilt bound)
+constexpr int kLeanDirections = 36;         // directions of lean tried round the axis
+constexpr double kMaxAxisToNormalDeg = 75;  // a leaned axis stays this close to the normal
+constexpr int kLeanRounds = 10;             // re-test and lean further, at most this often
+constexpr double kLeanedDeg = 1;            // a point counts as leaned from this (the tails)
+
+/// True when the gun's body on the axis `a` (unit, pointing out of the surface, away from the
+/// TCP) behind `tcp` meets the mesh (geometry::body_cut's cage). `with_margin`: the body
+/// enlarged by kBodyMarginMm and kNozzleMarginMm, the target of a lean; without, the body export
+/// checks, which decides whether a point needs one.
+bool body_meets_sole(const RayCaster& sole, const FramesOptions& o, const Eigen::Vector3d& tcp,
+                     const Eigen::Vector3d& a, bool with_margin = true) {
+  // 0.05 mm: the nozzle's end may rest on the surface, as in export's check.
+  const BodyCylinder body{o.body_radius_mm + (with_margin ? kBodyMarginMm : 0.0),
+                          with_margin ? std::max(0.05, o.nozzle_length_mm - kNozzleMarginMm)
+                                      : o.nozzle_length_mm + 0.05,
+                          o.nozzle_length_mm + o.body_length_mm};
+  return body_cut(sole, tcp, a, a.unitOrthogonal(), body, true) >= 0;
+}
+
+/// The smallest lean of axis `a` that clears the body, as a rotation vector (rad); of the
+/// directions that clear at that angle, the middle of the widest arc of them, so the lean has
+/// room on both sides. Zero when none up to kMaxLeanDeg does.
+Eigen::Vector3d clearing_lean(const RayCaster& sole, const FramesOptions& o,
+                              const Eigen::Vector3d& tcp, const Eigen::Vector3d& a,
+                              const Eigen::Vector3d& normal) {
+  const Eigen::Vector3d u = a.unitOrthogonal(), w = a.cross(u);
+  for (double lean = kLeanStepDeg; lean <= kMaxLeanDeg + 1e-9; lean += kLeanStepDeg) {
+    std::array<bool, kLeanDirections> clear{};
+    bool any = false;
+    for (int k = 0; k < kLeanDirections; ++k) {
+      const double t = 2 * std::numbers::pi * k / kLeanDirections;
+      const Eigen::Vector3d towards = std::cos(t) * u + std::sin(t) * w;
+      const Eigen::Vector3d b = std::cos(lean * kDeg) * a + std::sin(lean * kDeg) * towards;
+      if (angle_deg(b, normal) > kMaxAxisToNormalDeg) continue;
+      clear[k] = !body_meets_sole(sole, o, tcp, b);
+      any = any || clear[k];
+    }
+    if (!any) continue;
+    // The widest cyclic run of clear directions, and its middle.
+    int best_start = 0, best_length = 0;
+    for (int start = 0; start < kLeanDirections; ++start) {
+      if (!clear[start] || clear[(start + kLeanDirections - 1) % kLeanDirections]) continue;
+      int length = 0;
+      while (length < kLeanDirections && clear[(start + length) % kLeanDirections]) ++length;
+      if (length > best_length) {
+        best_length = length;
+        best_start = start;
+      }
+    }
+    const double t = best_length == 0 || best_length == kLeanDirections
+                         ? 0.0  // every direction clears (a full ring): any will do
+                         : 2 * std::numbers::pi * (best_start + (best_length - 1) / 2.0) /
+                               kLeanDirections;
+    const Eigen::Vector3d towards = std::cos(t) * u + std::sin(t) * w;
+    return lean * kDeg * a.cross(towards).normalized();
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+Eigen::Vector3d rotated(const Eigen::Vector3d& lean, const Eigen::Vector3d& v) {
+  const double angle = lean.norm();
+  if (angle < 1e-15) return v;
+  return Eigen::AngleAxisd(angle, lean / angle) * v;
+}
+
+/// Leans the axes (unit, out of the surface, mesh frame) where the body meets the sole. Each
+/// point whose body meets the sole asks for the smallest lean that clears the enlarged body; the
+/// leans are spread over +-2 sigma of arc length around each point that asked (the largest
+/// request wins), then averaged with Gaussian weights of standard deviation sigma, so a point
+/// that asked keeps about its lean while the lean comes and goes at a rate the wrist can follow.
+/// Then every point is tested again and the ones still colliding ask for more, up to
+/// kLeanRounds times. The leans are kept only when every point's body then clears the sole: a
+/// lean spread onto neighbours can make them collide (a wide body behind a short nozzle digs its
+/// edge into a crowned top when tilted), and a partial fix is no fix, so otherwise the axes stay
+/// as they were and export's check decides.
+void lean_away(const RimPath& path, const std::vector<Eigen::Vector3d>& tcp,
+               const RayCaster& sole, const FramesOptions& o, std::vector<Eigen::Vector3d>& axes,
+               ToolPath& out) {
+  const std::size_t n = axes.size();
+  const double sigma = o.clear_body_mm;
+  const std::vector<Eigen::Vector3d> base = axes;
+  std::vector<Eigen::Vector3d> asked(n, Eigen::Vector3d::Zero()), lean(n, Eigen::Vector3d::Zero());
+  auto cyclic_distance = [&](std::size_t i, std::size_t j) {
+    const double ds = std::abs(path.s[j] - path.s[i]);
+    return std::min(ds, path.length - ds);
+  };
+  for (int round = 0; round < kLeanRounds; ++round) {
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      // A point that has asked before keeps to the enlarged body; the others ask only when the
+      // body itself meets the sole, so a path export finds clear is left as it is.
+      if (!body_meets_sole(sole, o, tcp[i], axes[i], !asked[i].isZero())) continue;
+      const Eigen::Vector3d more = clearing_lean(sole, o, tcp[i], axes[i], path.normals[i]);
+      if (more.isZero()) continue;  // nothing clears here: export will say so
+      // Rotation vectors of small leans about nearly the same point add (to first order); the
+      // re-test of the next round corrects what that approximation leaves.
+      asked[i] = lean[i] + more;
+      any = true;
+    }
+    if (!any) break;
+    std::vector<Eigen::Vector3d> spread(n, Eigen::Vector3d::Zero());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (asked[i].isZero()) continue;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (cyclic_distance(i, j) <= 2 * sigma && asked[i].norm() > spread[j].norm()) {
+          spread[j] = asked[i];
+        }
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      double weights = 0;
+      for (std::size_t j = 0; j < n; ++j) {
+        const double ds = cyclic_distance(i, j);
+        if (ds > 3 * sigma) continue;
+        const double g = std::exp(-0.5 * (ds / sigma) * (ds / sigma));
+        sum += g * spread[j];
+        weights += g;
+      }
+      lean[i] = sum / weights;
+      axes[i] = rotated(lean[i], base[i]);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (body_meets_sole(sole, o, tcp[i], axes[i], false)) {
+      axes = base;
+      return;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double degrees = angle_deg(axes[i], base[i]);
+    if (degrees > kLeanedDeg) ++out.body_leaned_points;
+    out.max_body_lean_deg = std::max(out.max_body_lean_deg, degrees);
+  }
+}
+
+ToolPath surface_frames(const RimPath& path, const SoleFrame& frame, const FramesOptions& options,
+                        const RayCaster* sole) {
   ToolPath out;
   out.method = "surface";
   out.tangent_axis = "x";
@@ -91,8 +256,16 @@ ToolPath surface_frames(const RimPath& path, const SoleFrame& frame, const Frame
       (Eigen::AngleAxisd(-options.lead_deg * kDeg, Eigen::Vector3d::UnitY()) *
        Eigen::AngleAxisd(-options.tilt_deg * kDeg, Eigen::Vector3d::UnitX()))
           .toRotationMatrix();
-  const std::vector<Eigen::Vector3d> axes =
+  std::vector<Eigen::Vector3d> axes =
       options.smooth_mm > 0 ? smoothed_normals(path, options.smooth_mm) : path.normals;
+  if (options.clear_body_mm > 0 && options.body_radius_mm > 0) {
+    if (!sole) throw std::invalid_argument("clear_body_mm needs the sole's mesh (ray caster)");
+    std::vector<Eigen::Vector3d> tcp(path.points.size());
+    for (std::size_t i = 0; i < tcp.size(); ++i) {
+      tcp[i] = path.points[i] + options.standoff_mm * path.normals[i];
+    }
+    lean_away(path, tcp, *sole, options, axes, out);
+  }
   for (std::size_t i = 0; i < path.points.size(); ++i) {
     const Eigen::Vector3d z = -axes[i];
     const Eigen::Vector3d along = options.spin == "fixed" ? toe_mesh : path.tangents[i];
@@ -159,11 +332,12 @@ ToolPath paper_frames(const RimPath& path, const SoleFrame& frame, const FramesO
 
 }  // namespace
 
-ToolPath make_frames(const RimPath& path, const SoleFrame& frame, const FramesOptions& options) {
+ToolPath make_frames(const RimPath& path, const SoleFrame& frame, const FramesOptions& options,
+                     const RayCaster* sole) {
   options.validate();
   if (path.points.size() < 3) throw std::runtime_error("the path has fewer than 3 points");
   return options.method == "paper" ? paper_frames(path, frame, options)
-                                   : surface_frames(path, frame, options);
+                                   : surface_frames(path, frame, options, sole);
 }
 
 }  // namespace solepath::geometry

@@ -3,6 +3,7 @@
 // by pose with the inverse kinematics - before any program text exists. Independent of how ik and
 // trajectory made the rows: this is the last look before a real arm moves.
 #include "solepath/geometry/ray_caster.hpp"
+#include "solepath/geometry/tool_body.hpp"
 #include "solepath/io/programs.hpp"
 #include "solepath/kinematics/rotation.hpp"
 
@@ -29,12 +30,6 @@ constexpr double kReachToleranceRad = 0.01 * kDegToRad;
 constexpr double kArrivalToleranceRad = 1e-6;
 // A move whose chord is below this carries no direction; it scales no step allowance.
 constexpr double kMinChordMm = 1e-6;
-// Tool body: the rays' spacing around and along the cylinder (a cut smaller than one cell of
-// this cage can be missed), and the tolerance at the nozzle's end where the nozzle meets the
-// sole by design.
-constexpr double kBodyRaySpacingMm = 3;
-constexpr double kBodyRingSpacingMm = 5;
-constexpr int kMinBodyGenerators = 12;
 // The body's end next to the nozzle may rest on the surface (nozzle_length_mm = 0 with the tool
 // square to a flat sole): a surface within this of the end face touches, it does not cut.
 constexpr double kContactToleranceMm = 0.05;
@@ -174,60 +169,16 @@ class PoseChecks {
   SafetyReport& report_;
   double margin_ = 0, wrist_margin_ = 0;
 
-  /// How far behind the TCP the first ray that meets the mesh runs (mm), or -1 when the body is
-  /// clear. The body is a wire cage: generator lines along the cylinder (and at half the radius
-  /// and on the axis, for the end face), rings round it every kBodyRingSpacingMm, and diameters
-  /// across the end face next to the nozzle. A surface that enters the cylinder crosses its
-  /// boundary along a curve, which crosses a wire unless it stays within one cage cell.
+  /// How far behind the TCP the deepest hit of the body's cage lies (mm), or -1 when the body
+  /// is clear (geometry::body_cut). Its end next to the nozzle starts kContactToleranceMm behind
+  /// the nozzle's tip.
   double body_cut(const Eigen::Isometry3d& T_mesh_tcp) {
-    const double r = options_.body_radius_mm, length = options_.body_length_mm;
-    const Eigen::Vector3d x = T_mesh_tcp.linear().col(0), y = T_mesh_tcp.linear().col(1);
-    const Eigen::Vector3d z = T_mesh_tcp.linear().col(2);  // into the surface
-    const Eigen::Vector3d near_end =
-        T_mesh_tcp.translation() - (options_.nozzle_length_mm + kContactToleranceMm) * z;
-    const Eigen::Vector3d far_end = near_end - (length - kContactToleranceMm) * z;
-    const int generators =
-        std::max(kMinBodyGenerators, static_cast<int>(std::ceil(2 * kPi * r / kBodyRaySpacingMm)));
-    auto around = [&](double radius, int k, int count) -> Eigen::Vector3d {
-      const double a = 2 * kPi * k / count;
-      return radius * (std::cos(a) * x + std::sin(a) * y);
-    };
-    double depth = -1;
-    auto cast = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
-      const Eigen::Vector3d d = to - from;
-      const double span = d.norm();
-      if (!(span > 0)) return;
-      ++report_.body_rays;
-      const geometry::RayHit hit = sole_->first_hit(from, d / span, span);
-      if (!hit.hit) return;
-      // Depth behind the TCP of the hit, measured along the tool axis.
-      const double behind = (T_mesh_tcp.translation() - hit.point).dot(z);
-      depth = depth < 0 ? behind : std::max(depth, behind);
-    };
-    // Lines along the body, from the far end toward the nozzle.
-    cast(far_end, near_end);
-    for (int k = 0; k < generators; ++k) {
-      const Eigen::Vector3d o = around(r, k, generators);
-      cast(far_end + o, near_end + o);
-    }
-    const int inner = std::max(6, generators / 2);
-    for (int k = 0; k < inner; ++k) {
-      const Eigen::Vector3d o = around(r / 2, k, inner);
-      cast(far_end + o, near_end + o);
-    }
-    // Rings round the body, the nozzle end included.
-    const int rings = std::max(1, static_cast<int>(std::ceil(length / kBodyRingSpacingMm)));
-    for (int m = 0; m <= rings; ++m) {
-      const Eigen::Vector3d centre = near_end + (far_end - near_end) * (double(m) / rings);
-      for (int k = 0; k < generators; ++k) {
-        cast(centre + around(r, k, generators), centre + around(r, k + 1, generators));
-      }
-    }
-    // Diameters across the end face next to the nozzle.
-    for (int k = 0; k < 4; ++k) {
-      cast(near_end + around(r, k, 8), near_end + around(r, k + 4, 8));
-    }
-    return depth;
+    const geometry::BodyCylinder body{options_.body_radius_mm,
+                                      options_.nozzle_length_mm + kContactToleranceMm,
+                                      options_.nozzle_length_mm + options_.body_length_mm};
+    // The tool's z points into the surface; the body lies behind the TCP, along -z.
+    return geometry::body_cut(*sole_, T_mesh_tcp.translation(), -T_mesh_tcp.linear().col(2),
+                              T_mesh_tcp.linear().col(0), body, false, &report_.body_rays);
   }
 };
 

@@ -8,7 +8,11 @@
 // for joints with a range of a turn or more, the path's sweep: such a joint may start on any
 // turn, and the path is feasible while some whole-turn shift puts the sweep inside the range.
 // Keeping one label per state (the cheapest) makes this a label-setting heuristic, not an exact
-// search over sweeps; it is exact when no wide joint's sweep comes near its range.
+// search over sweeps; it is exact when no wide joint's sweep comes near its range. On a closed
+// loop a label does not keep paths from other start states, so when some configuration reaches
+// the last pose but none of its ends closes the loop, the search runs once more from the start
+// states of the ends found only (after select_ends); the spin samples' references are turned so
+// that transport round the loop closes (make_grid).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -103,6 +107,14 @@ std::string pose_list(const std::vector<int>& poses) {
 /// reference frame R_ref[i] turned by 2 pi k / samples about its z axis; R_ref[0] is the first
 /// input pose and each next reference is the previous one carried to the next tool axis by the
 /// smallest rotation (parallel transport), so one sample keeps the spin nearly constant in space.
+/// On a closed loop, transport round the loop does not come back to R_ref[0]: carried from the
+/// last pose to the first, the x axis has turned about the first tool axis by the loop's
+/// holonomy (the solid angle the tool axis sweeps; tens of degrees with a lead, whatever the
+/// spacing). A path that keeps one sample would then need that whole turn in its closing step,
+/// and a search that may only move to a neighbouring sample per pose (a 10 deg spin step at 36
+/// samples, more than a 5 deg step bound allows) cannot spread it. So the holonomy is spread
+/// evenly over the loop's steps instead: reference i is turned back by holonomy * i / n, and
+/// every step, the closing one included, carries sample k to sample k.
 struct SpinGrid {
   int samples = 1;
   std::vector<Eigen::Isometry3d> reference;
@@ -118,7 +130,21 @@ struct SpinGrid {
   }
 };
 
-SpinGrid make_grid(const std::vector<Eigen::Isometry3d>& T_base_tcp, int samples) {
+/// The frame `from` carried to the tool axis `z` by the smallest rotation (parallel transport).
+Eigen::Matrix3d transported(const Eigen::Matrix3d& from, const Eigen::Vector3d& z,
+                            const Eigen::Vector3d& fallback_x) {
+  const Eigen::Vector3d carried = Eigen::Quaterniond::FromTwoVectors(from.col(2), z) * from.col(0);
+  Eigen::Vector3d x = carried - carried.dot(z) * z;
+  if (x.norm() < 1e-9) x = fallback_x;  // cannot happen for unit axes
+  x.normalize();
+  Eigen::Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  return R;
+}
+
+SpinGrid make_grid(const std::vector<Eigen::Isometry3d>& T_base_tcp, int samples, bool closes) {
   SpinGrid grid;
   grid.samples = samples;
   grid.reference = T_base_tcp;
@@ -127,17 +153,28 @@ SpinGrid make_grid(const std::vector<Eigen::Isometry3d>& T_base_tcp, int samples
     grid.sin_k.push_back(std::sin(kTurn * k / samples));
   }
   if (samples == 1) return grid;
-  for (std::size_t i = 1; i < grid.reference.size(); ++i) {
-    const Eigen::Matrix3d& previous = grid.reference[i - 1].linear();
-    const Eigen::Vector3d z = T_base_tcp[i].linear().col(2);
-    const Eigen::Vector3d carried =
-        Eigen::Quaterniond::FromTwoVectors(previous.col(2), z) * previous.col(0);
-    Eigen::Vector3d x = carried - carried.dot(z) * z;
-    if (x.norm() < 1e-9) x = T_base_tcp[i].linear().col(0);  // cannot happen for unit axes
-    x.normalize();
-    grid.reference[i].linear().col(0) = x;
-    grid.reference[i].linear().col(1) = z.cross(x);
-    grid.reference[i].linear().col(2) = z;
+  const std::size_t n = grid.reference.size();
+  for (std::size_t i = 1; i < n; ++i) {
+    grid.reference[i].linear() = transported(grid.reference[i - 1].linear(),
+                                             T_base_tcp[i].linear().col(2),
+                                             T_base_tcp[i].linear().col(0));
+  }
+  if (!closes || n < 2) return grid;
+  // The holonomy: the turn about the first tool axis from R_ref[0]'s x to the last reference's
+  // x carried there.
+  const Eigen::Matrix3d& R0 = grid.reference[0].linear();
+  const Eigen::Vector3d back =
+      transported(grid.reference[n - 1].linear(), R0.col(2), R0.col(0)).col(0);
+  const double holonomy = std::atan2(back.dot(R0.col(1)), back.dot(R0.col(0)));
+  for (std::size_t i = 1; i < n; ++i) {
+    // Turning a frame about its own z commutes with carrying it to the next axis, so turning
+    // reference i by -holonomy * i / n takes exactly holonomy / n out of every step.
+    const double a = -holonomy * double(i) / double(n);
+    Eigen::Matrix3d R = grid.reference[i].linear();
+    const Eigen::Vector3d x = std::cos(a) * R.col(0) + std::sin(a) * R.col(1);
+    R.col(1) = R.col(2).cross(x);
+    R.col(0) = x;
+    grid.reference[i].linear() = R;
   }
   return grid;
 }
@@ -472,7 +509,7 @@ JointPath solve_ik(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Robot
 
   std::vector<Eigen::Isometry3d> T_base_tcp(n);
   for (int i = 0; i < n; ++i) T_base_tcp[i] = cell.T_base_part * T_part_tcp[i];
-  const SpinGrid grid = make_grid(T_base_tcp, N);
+  const SpinGrid grid = make_grid(T_base_tcp, N, closes);
   std::array<bool, 6> wide{};
   for (int j = 0; j < 6; ++j) wide[j] = detail::wide_joint(robot, j);
 
@@ -488,116 +525,125 @@ JointPath solve_ik(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Robot
   std::array<double, 8> died_step;      // smallest largest-joint step that was needed there
   std::array<int, 8> died_step_joint{};
   std::array<int, 8> died_range_joint;  // a wide joint whose sweep would leave its range
-  died_step.fill(kInfinity);
-  died_range_joint.fill(-1);
 
-  for (int i = 0; i < n; ++i) {
-    bool any_ok = false;
-    for (int k = 0; k < N; ++k) {
-      const auto solutions = inverse_kinematics(robot, grid.pose(i, k) * T_tcp_flange);
-      for (int s = 0; s < 8; ++s) {
-        current[8 * k + s] = detail::judge(robot, solutions[s], margin);
-        any_ok = any_ok || current[8 * k + s].ok;
-      }
-    }
-    if (!any_ok) failing.push_back(i);
-    if (!failing.empty()) continue;  // the search cannot succeed; only collect the failing poses
-
-    if (i == 0) {
-      for (int st = 0; st < states; ++st) {
-        const detail::Candidate& c = current[st];
-        if (!c.ok) continue;
-        Label& l = labels[st];
-        l.cost = options.clearance_weight * (1 - c.clearance) * (1 - c.clearance);
-        l.origin = st;
-        l.u = l.low = l.high = c.value;
-        back[st] = 0;
-        last_alive[st % 8] = 0;
-      }
-      first = current;
-    } else {
-      std::array<bool, 8> alive{};
-      std::array<double, 8> needed;
-      needed.fill(kInfinity);
-      std::array<int, 8> needed_joint{};
-      std::array<int, 8> range_joint;
-      range_joint.fill(-1);
+  // One pass of the search. `allowed_start` (one flag per state), when given, keeps only those
+  // states alive at pose 0: the second pass of a closed loop (below).
+  const auto search = [&](const std::vector<char>* allowed_start) {
+    std::fill(labels.begin(), labels.end(), Label{});
+    std::fill(back.begin(), back.end(), kDead);
+    last_alive.fill(-1);
+    died_step.fill(kInfinity);
+    died_step_joint.fill(0);
+    died_range_joint.fill(-1);
+    for (int i = 0; i < n; ++i) {
+      bool any_ok = false;
       for (int k = 0; k < N; ++k) {
-        // Predecessors: the same spin sample and its neighbours (once each for small N).
-        const int from[3] = {k, (k + N - 1) % N, (k + 1) % N};
-        const int count = N == 1 ? 1 : (N == 2 ? 2 : 3);
-        // Without a wrist margin a branch may pass the wrist singularity itself, where the no-flip
-        // and flip solutions meet: the wrist partner (s ^ 1) is then a predecessor too.
-        const int partners = cross_wrist ? 2 : 1;
+        const auto solutions = inverse_kinematics(robot, grid.pose(i, k) * T_tcp_flange);
         for (int s = 0; s < 8; ++s) {
-          const int st = 8 * k + s;
-          Label& best = next_labels[st];
-          best.cost = kInfinity;
+          current[8 * k + s] = detail::judge(robot, solutions[s], margin);
+          any_ok = any_ok || current[8 * k + s].ok;
+        }
+      }
+      if (!any_ok) failing.push_back(i);
+      if (!failing.empty()) continue;  // the search cannot succeed; only collect the failing poses
+
+      if (i == 0) {
+        for (int st = 0; st < states; ++st) {
           const detail::Candidate& c = current[st];
-          if (!c.ok) continue;
-          const double state_cost =
-              options.clearance_weight * (1 - c.clearance) * (1 - c.clearance);
-          for (int e = 0; e < count * partners; ++e) {
-            const int p = e % count, w = e / count;
-            const int pst = 8 * from[p] + (s ^ w);
-            const Label& l = labels[pst];
-            if (l.cost == kInfinity) continue;
-            const Joints& v0 = previous[pst].value;
-            double cost = l.cost + state_cost, worst = 0;
-            int worst_joint = 0;
-            Joints d;
-            for (int j = 0; j < 6; ++j) {
-              d[j] = joint_step(wide[j], c.value[j], v0[j]);
-              cost += d[j] * d[j];
-              if (std::abs(d[j]) > worst) {
-                worst = std::abs(d[j]);
-                worst_joint = j;
+          if (!c.ok || (allowed_start && !(*allowed_start)[st])) continue;
+          Label& l = labels[st];
+          l.cost = options.clearance_weight * (1 - c.clearance) * (1 - c.clearance);
+          l.origin = st;
+          l.u = l.low = l.high = c.value;
+          back[st] = 0;
+          last_alive[st % 8] = 0;
+        }
+        first = current;
+      } else {
+        std::array<bool, 8> alive{};
+        std::array<double, 8> needed;
+        needed.fill(kInfinity);
+        std::array<int, 8> needed_joint{};
+        std::array<int, 8> range_joint;
+        range_joint.fill(-1);
+        for (int k = 0; k < N; ++k) {
+          // Predecessors: the same spin sample and its neighbours (once each for small N).
+          const int from[3] = {k, (k + N - 1) % N, (k + 1) % N};
+          const int count = N == 1 ? 1 : (N == 2 ? 2 : 3);
+          // Without a wrist margin a branch may pass the wrist singularity itself, where the
+          // no-flip and flip solutions meet: the wrist partner (s ^ 1) is then a predecessor too.
+          const int partners = cross_wrist ? 2 : 1;
+          for (int s = 0; s < 8; ++s) {
+            const int st = 8 * k + s;
+            Label& best = next_labels[st];
+            best.cost = kInfinity;
+            const detail::Candidate& c = current[st];
+            if (!c.ok) continue;
+            const double state_cost =
+                options.clearance_weight * (1 - c.clearance) * (1 - c.clearance);
+            for (int e = 0; e < count * partners; ++e) {
+              const int p = e % count, w = e / count;
+              const int pst = 8 * from[p] + (s ^ w);
+              const Label& l = labels[pst];
+              if (l.cost == kInfinity) continue;
+              const Joints& v0 = previous[pst].value;
+              double cost = l.cost + state_cost, worst = 0;
+              int worst_joint = 0;
+              Joints d;
+              for (int j = 0; j < 6; ++j) {
+                d[j] = joint_step(wide[j], c.value[j], v0[j]);
+                cost += d[j] * d[j];
+                if (std::abs(d[j]) > worst) {
+                  worst = std::abs(d[j]);
+                  worst_joint = j;
+                }
               }
-            }
-            if (worst > max_step) {
-              if (worst < needed[s]) {
-                needed[s] = worst;
-                needed_joint[s] = worst_joint;
+              if (worst > max_step) {
+                if (worst < needed[s]) {
+                  needed[s] = worst;
+                  needed_joint[s] = worst_joint;
+                }
+                continue;
               }
-              continue;
-            }
-            if (!(cost < best.cost)) continue;
-            Label candidate;
-            bool fits = true;
-            for (int j = 0; j < 6 && fits; ++j) {
-              candidate.u[j] = l.u[j] + d[j];
-              candidate.low[j] = std::min(l.low[j], candidate.u[j]);
-              candidate.high[j] = std::max(l.high[j], candidate.u[j]);
-              if (wide[j] && turn_range(robot.lower[j], robot.upper[j], candidate.low[j],
-                                        candidate.high[j])
-                                 .empty()) {
-                fits = false;
-                range_joint[s] = j;
+              if (!(cost < best.cost)) continue;
+              Label candidate;
+              bool fits = true;
+              for (int j = 0; j < 6 && fits; ++j) {
+                candidate.u[j] = l.u[j] + d[j];
+                candidate.low[j] = std::min(l.low[j], candidate.u[j]);
+                candidate.high[j] = std::max(l.high[j], candidate.u[j]);
+                if (wide[j] && turn_range(robot.lower[j], robot.upper[j], candidate.low[j],
+                                          candidate.high[j])
+                                   .empty()) {
+                  fits = false;
+                  range_joint[s] = j;
+                }
               }
+              if (!fits) continue;
+              candidate.cost = cost;
+              candidate.origin = l.origin;
+              best = candidate;
+              const int dk = from[p] == k ? 0 : (from[p] == (k + 1) % N ? 1 : -1);
+              back[std::size_t(i) * states + st] = std::int8_t(dk + 1 + 3 * w);
+              alive[s] = true;
             }
-            if (!fits) continue;
-            candidate.cost = cost;
-            candidate.origin = l.origin;
-            best = candidate;
-            const int dk = from[p] == k ? 0 : (from[p] == (k + 1) % N ? 1 : -1);
-            back[std::size_t(i) * states + st] = std::int8_t(dk + 1 + 3 * w);
-            alive[s] = true;
           }
         }
-      }
-      for (int s = 0; s < 8; ++s) {
-        if (alive[s]) {
-          last_alive[s] = i;
-        } else if (last_alive[s] == i - 1) {
-          died_step[s] = needed[s];
-          died_step_joint[s] = needed_joint[s];
-          died_range_joint[s] = range_joint[s];
+        for (int s = 0; s < 8; ++s) {
+          if (alive[s]) {
+            last_alive[s] = i;
+          } else if (last_alive[s] == i - 1) {
+            died_step[s] = needed[s];
+            died_step_joint[s] = needed_joint[s];
+            died_range_joint[s] = range_joint[s];
+          }
         }
+        std::swap(labels, next_labels);
       }
-      std::swap(labels, next_labels);
+      std::swap(previous, current);
     }
-    std::swap(previous, current);
-  }
+  };
+  search(nullptr);
 
   if (!failing.empty()) {
     // Group the failing poses by kind of reason; the details are those of the group's first pose.
@@ -638,27 +684,53 @@ JointPath solve_ik(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Robot
   std::array<Branch, 8> branches;
   double closing_needed = kInfinity;
   int closing_joint = 0;
-  for (int s = 0; s < 8; ++s) {
-    for (int k = 0; k < N; ++k) {
-      const int st = 8 * k + s;
-      const Label& l = labels[st];
-      if (l.cost == kInfinity) continue;
-      Closing closing;
-      closing.ok = true;
-      if (closes) {
-        const Joints& start = first[l.origin].value;
-        closing = close_loop(robot, wide, l, start, max_step, true);
-        if (!closing.ok) {
-          if (closing.step < closing_needed) {
-            closing_needed = closing.step;
-            closing_joint = closing.step_joint;
+  // Per configuration, the cheapest end that does not close the loop (-1: none, or one closes).
+  std::array<int, 8> open_end;
+  const auto select_ends = [&] {
+    branches = {};
+    open_end.fill(-1);
+    for (int s = 0; s < 8; ++s) {
+      for (int k = 0; k < N; ++k) {
+        const int st = 8 * k + s;
+        const Label& l = labels[st];
+        if (l.cost == kInfinity) continue;
+        Closing closing;
+        closing.ok = true;
+        if (closes) {
+          const Joints& start = first[l.origin].value;
+          closing = close_loop(robot, wide, l, start, max_step, true);
+          if (!closing.ok) {
+            if (closing.step < closing_needed) {
+              closing_needed = closing.step;
+              closing_joint = closing.step_joint;
+            }
+            if (open_end[s] < 0 || l.cost < labels[open_end[s]].cost) open_end[s] = st;
+            continue;
           }
-          continue;
         }
+        const double total = l.cost + closing.cost;
+        if (total < branches[s].cost) branches[s] = {true, total, st, closing};
       }
-      const double total = l.cost + closing.cost;
-      if (total < branches[s].cost) branches[s] = {true, total, st, closing};
+      if (branches[s].ok) open_end[s] = -1;
     }
+  };
+  select_ends();
+  // A label keeps only the cheapest path to its state, whatever state it started from, so on a
+  // closed loop with a free spin the cheapest paths may all have drifted in spin away from where
+  // they started (the paper case with a 25 deg lead: 90 deg over the loop), and the paths that
+  // close were dropped on the way. Then the search runs once more with pose 0 restricted to the
+  // start states of the ends found (per configuration: its closing end, else its cheapest one):
+  // every end then starts there, and the end at the start's own spin closes whenever some path
+  // from that start can. Only such loops pay for the second pass.
+  if (closes && N > 1 &&
+      std::any_of(open_end.begin(), open_end.end(), [](int st) { return st >= 0; })) {
+    std::vector<char> allowed(states, 0);
+    for (int s = 0; s < 8; ++s) {
+      if (branches[s].ok) allowed[labels[branches[s].end_state].origin] = 1;
+      else if (open_end[s] >= 0) allowed[labels[open_end[s]].origin] = 1;
+    }
+    search(&allowed);
+    select_ends();
   }
 
   // ---- paths of the configurations that served every pose ---------------------------------------

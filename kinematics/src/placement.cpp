@@ -36,6 +36,7 @@ constexpr int kScoredPoses = 24;      // poses scored per candidate
 constexpr int kScoredSpins = 12;      // spin samples per scored pose when the spin is free
 constexpr int kRefined = 6;           // grid cells refined and solved in full
 constexpr int kRefineHalvings = 4;
+constexpr int kRefineBatches = 4;     // batches of kRefined cells tried while every one fails
 
 std::string number(double value) {
   std::ostringstream out;
@@ -214,26 +215,36 @@ Placement place_part(const std::vector<Eigen::Isometry3d>& T_part_tcp, double pa
     std::optional<JointPath> path;
     std::string error;
   };
-  const int refined = std::min<int>(kRefined, int(grid.size()));
-  std::vector<Refined> results(static_cast<std::size_t>(refined));
+  // The cheap score does not check continuity between poses, so on a hard path (a large sole
+  // for a small arm) every one of the best few cells can still fail the full solve; then the
+  // next few are tried, up to kRefineBatches batches, in the score's order.
+  const int cells = std::min<int>(kRefined * kRefineBatches, int(grid.size()));
+  std::vector<Refined> results;
   search.score_all_poses();
-  tbb::parallel_for(0, refined, [&](int i) {
-    Refined& out = results[static_cast<std::size_t>(i)];
-    search.score(grid[i]);  // on every pose now
-    const Candidate c = search.refine(grid[i], dr / 2, dalpha / 2, dtheta / 2, r_max, alpha_max);
-    if (c.score < 0) {  // even the cheap bound fails somewhere
-      out.error = "every configuration misses " + number(-100 * c.score) + " % of the poses";
-      return;
-    }
-    Cell placed = cell;
-    placed.T_base_part = search.T_base_part(c);
-    out.T_base_part = placed.T_base_part;
-    try {
-      out.path = solve_ik(T_part_tcp, robot, placed, ik_options, spin);
-    } catch (const std::runtime_error& e) {
-      out.error = e.what();
-    }
-  });
+  for (int batch_start = 0; batch_start < cells; batch_start += kRefined) {
+    const int batch = std::min(kRefined, cells - batch_start);
+    const std::size_t offset = results.size();
+    results.resize(offset + static_cast<std::size_t>(batch));
+    tbb::parallel_for(0, batch, [&](int b) {
+      const int i = batch_start + b;
+      Refined& out = results[offset + static_cast<std::size_t>(b)];
+      search.score(grid[i]);  // on every pose now
+      const Candidate c = search.refine(grid[i], dr / 2, dalpha / 2, dtheta / 2, r_max, alpha_max);
+      if (c.score < 0) {  // even the cheap bound fails somewhere
+        out.error = "every configuration misses " + number(-100 * c.score) + " % of the poses";
+        return;
+      }
+      Cell placed = cell;
+      placed.T_base_part = search.T_base_part(c);
+      out.T_base_part = placed.T_base_part;
+      try {
+        out.path = solve_ik(T_part_tcp, robot, placed, ik_options, spin);
+      } catch (const std::runtime_error& e) {
+        out.error = e.what();
+      }
+    });
+    if (std::any_of(results.begin(), results.end(), [](const Refined& r) { return r.path; })) break;
+  }
   Placement best;
   best.clearance = -1;
   std::string first_error;  // of the best-scored candidate that failed

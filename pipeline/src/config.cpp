@@ -150,6 +150,7 @@ void bind_job(Binder& b, JobConfig& c) {
     b.field("lead_deg", c.frames.lead_deg);
     b.field("tilt_deg", c.frames.tilt_deg);
     b.field("smooth_mm", c.frames.smooth_mm);
+    b.field("clear_body_mm", c.frames.clear_body_mm);
   });
   b.section("ik", [&] {
     b.field("max_step_deg", c.ik.max_step_deg);
@@ -528,6 +529,10 @@ JobConfig load_job_unchecked(const std::optional<std::string>& job_file,
                       ": must be zero or positive");
   }
   config.frames.standoff_mm = config.tool.standoff_mm;
+  // frames.clear_body_mm leans the axis away from the body export's safety check tests: one body.
+  config.frames.body_radius_mm = config.tool.body_radius_mm;
+  config.frames.body_length_mm = config.tool.body_length_mm;
+  config.frames.nozzle_length_mm = config.tool.nozzle_length_mm;
   config.resample.normal_radius_mm = config.extract_rim.normal_radius_mm;  // one neighbourhood
 
   validate_section("import", config.import);

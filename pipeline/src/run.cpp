@@ -390,14 +390,17 @@ int run_chain(const ChainRequest& request) {
         });
 
     const geometry::ToolPath tools = runner.run(
-        "frames", [&] { return geometry::make_frames(path, frame, config.frames); },
+        "frames",
+        [&] { return geometry::make_frames(path, frame, config.frames, imported.caster.get()); },
         [&](const geometry::ToolPath& t, Json& stage, const fs::path& dir) {
           report["frames"] = {{"method", t.method},
                               {"flips", t.flips},
                               {"max_normal_error_deg", t.max_normal_error_deg},
                               {"tangent_axis", t.tangent_axis},
                               {"spin", config.frames.spin},
-                              {"spin_free", t.spin_free}};
+                              {"spin_free", t.spin_free},
+                              {"body_leaned_points", t.body_leaned_points},
+                              {"max_body_lean_deg", t.max_body_lean_deg}};
           stage["summary"] = report["frames"];
           if (dir.empty()) return;
           io::CsvWriter csv({"i", "x_mm", "y_mm", "z_mm", "qw", "qx", "qy", "qz", "xx", "xy", "xz",

@@ -644,9 +644,14 @@ Json read_json_file(const fs::path& file) {
 int owner_stage(const std::string& dotted) {
   const std::string section = dotted.substr(0, dotted.find('.'));
   if (const int index = stage_index(section); index >= 0) return index;
-  // robot, cell and the tool's TCP are ik's inputs first; the standoff goes into frames
-  // (config.cpp copies tool.standoff_mm into frames.standoff_mm).
+  // robot, cell and the tool's TCP are ik's inputs first; the standoff and the body go into
+  // frames (config.cpp copies tool.standoff_mm and tool.body_* into frames).
   if (dotted == "tool.standoff_mm") return stage_index("frames");
+  // The tool's body is export's safety check's, and frames' too when frames.clear_body_mm leans
+  // the axis away from the sole for it.
+  if (dotted.starts_with("tool.body_") || dotted == "tool.nozzle_length_mm") {
+    return stage_index("frames");
+  }
   if (section == "robot" || section == "cell" || section == "tool") return stage_index("ik");
   return -1;
 }

@@ -164,6 +164,49 @@ TEST(SolveIk, FreeSpinFramesHaveNoJumps) {
   RecordProperty("max_frame_step_deg", std::to_string(worst / deg));
 }
 
+/// A circle's poses with the tool leaned forward along the travel by `lead_deg`, as
+/// frames.lead_deg does (about the tool y axis): the tool axis then sweeps a cone round the loop,
+/// and the spin kept by parallel transport comes back turned by the cone's solid angle,
+/// 2 pi (1 - cos lead) (33.7 deg at 25 deg). At 200 mm up and 300 mm out the paper robot's wrist
+/// stays 24 deg from its singularity all round (lower or further out, it passes within a few
+/// degrees of it, and joints 4 and 6 step 10 deg and more whatever the spin).
+std::vector<Eigen::Isometry3d> leaning_circle(double lead_deg) {
+  auto poses = circle_poses({300, 0, 200}, 60, 146, true);
+  for (Eigen::Isometry3d& T : poses) {
+    T.linear() = T.linear() * Eigen::AngleAxisd(-lead_deg * deg, Eigen::Vector3d::UnitY());
+  }
+  return poses;
+}
+
+TEST(SolveIk, FreeSpinClosesTheLoopWhenTheToolLeansAlongTheTravel) {
+  // Issue 5's known defect (the paper case with frames.lead_deg = 25, IkClosure.*): before the
+  // fix this loop failed to close, joint 6 34.8 deg off, the turn that transport round the cone
+  // leaves.
+  const Robot robot = solepath::test::paper_robot();
+  const auto poses = leaning_circle(25);
+  const JointPath path = solve_ik(poses, robot, Cell{}, IkOptions{}, Spin::free);
+  check_path(path, poses, robot, Cell{}, 10, Spin::free);
+  for (int turns : path.closing_turns) EXPECT_EQ(turns, 0);
+  // The closing step is no larger than the path's own steps allow (check_path: <= 10 deg); on
+  // this smooth loop it is a few degrees.
+  EXPECT_LT(max_abs_step(path.q.back(), path.q.front()), 5 * deg);
+  RecordProperty("max_joint_step_deg", std::to_string(path.max_joint_step_deg));
+}
+
+TEST(SolveIk, FreeSpinSpreadsTheSpinsTurnRoundALoopWhereNoSpinSampleChangeFits) {
+  // With max_step_deg = 5 a change of spin sample (10 deg at 36 samples) moves joint 6 too far,
+  // so the search keeps one sample all the way: that sample has to close the loop itself,
+  // although parallel transport comes back 33.7 deg turned (the boot's case on the KR 6 R700).
+  const Robot robot = solepath::test::paper_robot();
+  const auto poses = leaning_circle(25);
+  IkOptions options;
+  options.max_step_deg = 5;
+  const JointPath path = solve_ik(poses, robot, Cell{}, options, Spin::free);
+  check_path(path, poses, robot, Cell{}, 5, Spin::free);
+  for (int turns : path.closing_turns) EXPECT_EQ(turns, 0);
+  RecordProperty("max_joint_step_deg", std::to_string(path.max_joint_step_deg));
+}
+
 TEST(SolveIk, SearchFindsTheCheapestPathOfExhaustiveEnumeration) {
   // Six poses, tool down, eight spin samples, every joint range under a turn (so the search's
   // labels are exact) and no clearance term: the search's cost must equal the minimum over every

@@ -2,6 +2,8 @@
 // modified version from odedstein/meshes; read from there, never copied). Metres, tread facing -y.
 #include "pipeline/run_cli.hpp"
 #include "solepath/io/dump_readers.hpp"
+#include "solepath/io/robot_file.hpp"
+#include "solepath/kinematics/robot.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -239,35 +241,110 @@ TEST(BootRim, ClosedPathOnTheOutsoleWithTheNormalsOfItsSurfaceOver5mm) {
             << " on walls, chords " << *shortest << " to " << *longest << " mm\n";
 }
 
-// Issue 5's done-when on the boot: kuka_kr6_r700, automatic placement, every point on one branch
-// with FK exact. Its "no joint step above 5 deg" does not hold here: the largest step is about
-// 6 deg (joint 4 near the toe), so this asserts the configured bound, ik.max_step_deg = 10, and
-// records the figure. Two settings differ from the bare command:
-// - frames.smooth_mm = 32: the tool axis is the surface normal averaged along the path. The
-//   surface's own normal turns by up to 40 deg between neighbouring points on this tread and
-//   stands nearly vertical on the 17 mm heel breast (74 deg from the smoothed axis there), which
-//   no wrist follows at 4 mm spacing; with 16-24 mm the branch search still fails (a 10-12 deg
-//   step of joint 4, or a 36 deg closing step of joint 6).
-// - tool.body_radius_mm = 0: at the foot of the heel breast the gun's body (default radius 15 mm,
-//   even 5 mm) meets the heel 11-12 mm behind the TCP, so export refuses the programs; that is a
-//   true collision of this tread side, not an IK figure.
-TEST(BootRim, KukaOnAutomaticPlacementServesEveryPointOnOneSmoothBranch) {
+/// A pose [x, y, z, qw, qx, qy, qz] (mm) of report.json as a transform.
+Eigen::Isometry3d pose_from_json(const nlohmann::json& v) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  auto at = [&](int k) { return v.at(k).get<double>(); };
+  T.translation() = Eigen::Vector3d(at(0), at(1), at(2));
+  T.linear() = Eigen::Quaterniond(at(3), at(4), at(5), at(6)).normalized().toRotationMatrix();
+  return T;
+}
+
+// Issue 5's done-when on the boot: samples/boot.yaml on the kuka_kr6_r700 with automatic
+// placement serves every point on one branch, FK exact, no joint step above 5 deg between
+// neighbouring points, the closing pair (last -> first) included, and the programs are written:
+// export's safety check passes with the default gun body (15 mm radius, 150 mm long, 10 mm
+// nozzle), which frames.clear_body_mm leans away from the heel breast. The figures are computed
+// here from the dumps, not taken from the report: the steps from debug/06_ik/joints.csv, wrapped
+// for joints that may wind; FK of those joints against the poses planned by frames
+// (debug/05_frames/frames_part.csv, part frame) turned by ik's spin and carried to the base by
+// the placement the report gives.
+TEST(BootRim, JobFileServesEveryPointWithin5DegAndWritesThePrograms) {
   const auto boot = shared_dir() / "data/boot/boot.obj";
   ASSERT_TRUE(std::filesystem::exists(boot)) << boot;
   const auto out = scratch_dir("boot_kuka");
-  const CliResult r = run_cli("run '" + boot.string() + "' --set orient.up=-y --robot kuka_kr6_r700" +
-                                  " --set cell.part_pose=auto --set frames.smooth_mm=32" +
-                                  " --set tool.body_radius_mm=0 -o '" + out.string() + "'",
+  const CliResult r = run_cli("run '" + boot.string() + "' -c samples/boot.yaml" +
+                                  " --robot kuka_kr6_r700 --set cell.part_pose=auto --dump -o '" +
+                                  out.string() + "'",
                               "boot_kuka");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto report = nlohmann::json::parse(read_file(out / "report.json"));
   const auto& ik = report.at("ik");
   EXPECT_EQ(ik.at("unreachable").get<int>(), 0);
-  EXPECT_GT(ik.at("reachable").get<int>(), 100);
   EXPECT_LT(ik.at("max_fk_error_mm").get<double>(), tol::fk_ik_mm);
-  EXPECT_LE(ik.at("max_joint_step_deg").get<double>(), 10.0);
-  RecordProperty("max_joint_step_deg", std::to_string(ik.at("max_joint_step_deg").get<double>()));
-  RecordProperty("max_fk_error_mm", std::to_string(ik.at("max_fk_error_mm").get<double>()));
+
+  // The programs: the KUKA set, on disk, and the safety check passed with the default body.
+  EXPECT_TRUE(report.at("safety").at("safe").get<bool>());
+  const auto effective = nlohmann::json::parse(read_file(out / "config.effective.json"));
+  EXPECT_EQ(effective.at("tool").at("body_radius_mm").get<double>(), 15.0);
+  EXPECT_EQ(effective.at("tool").at("body_length_mm").get<double>(), 150.0);
+  EXPECT_EQ(effective.at("tool").at("nozzle_length_mm").get<double>(), 10.0);
+  std::size_t program_files = 0;
+  for (const auto& program : report.at("programs")) {
+    for (const auto& file : program.at("files")) {
+      EXPECT_TRUE(std::filesystem::exists(out / file.get<std::string>())) << file;
+      ++program_files;
+    }
+  }
+  EXPECT_GE(program_files, 2u) << "KRL: .src and .dat";
+
+  const io::CsvTable joints = io::read_csv(out / "debug/06_ik/joints.csv");
+  const io::CsvTable frames = io::read_csv(out / "debug/05_frames/frames_part.csv");
+  const std::size_t n = joints.rows();
+  ASSERT_GT(n, 100u);
+  ASSERT_EQ(frames.rows(), n);
+  EXPECT_EQ(ik.at("reachable").get<std::size_t>(), n);
+  const kinematics::Robot robot = io::load_robot("kuka_kr6_r700");
+  const Eigen::Isometry3d T_base_part = pose_from_json(report.at("cell").at("part_pose_base"));
+  const Eigen::Isometry3d T_flange_tcp = pose_from_json(report.at("cell").at("tcp_flange"));
+  constexpr double kDeg = std::numbers::pi / 180;
+  std::vector<kinematics::Joints> q(n);
+  double worst_fk_mm = 0, worst_fk_rad = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      q[i][j] = joints.number(i, joints.column("j" + std::to_string(j + 1) + "_deg")) * kDeg;
+    }
+    auto at = [&](const char* name) { return frames.number(i, frames.column(name)); };
+    Eigen::Isometry3d T_part_tcp = Eigen::Isometry3d::Identity();
+    T_part_tcp.translation() = Eigen::Vector3d(at("x_mm"), at("y_mm"), at("z_mm"));
+    T_part_tcp.linear() =
+        Eigen::Quaterniond(at("qw"), at("qx"), at("qy"), at("qz")).normalized().toRotationMatrix();
+    const double spin = joints.number(i, joints.column("spin_deg")) * kDeg;
+    const Eigen::Isometry3d planned =
+        T_base_part * T_part_tcp * Eigen::AngleAxisd(spin, Eigen::Vector3d::UnitZ());
+    const Eigen::Isometry3d reached = kinematics::forward_kinematics(robot, q[i]) * T_flange_tcp;
+    worst_fk_mm = std::max(worst_fk_mm, (reached.translation() - planned.translation()).norm());
+    worst_fk_rad = std::max(worst_fk_rad, rotation_angle(reached.linear(), planned.linear()));
+  }
+  EXPECT_LT(worst_fk_mm, tol::fk_ik_mm);
+  EXPECT_LT(worst_fk_rad, tol::fk_ik_rad);
+
+  // Every neighbouring pair, i -> i + 1 and the closing n - 1 -> 0; a joint's step is the
+  // shorter way round, since a wound joint (closing_turns) arrives a whole turn away.
+  double worst_step = 0;
+  std::size_t worst_pair = 0;
+  int worst_joint = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const kinematics::Joints& a = q[i];
+    const kinematics::Joints& b = q[(i + 1) % n];
+    for (int j = 0; j < 6; ++j) {
+      const double step = std::abs(angle_difference(b[j], a[j])) / kDeg;
+      if (step > worst_step) {
+        worst_step = step;
+        worst_pair = i;
+        worst_joint = j + 1;
+      }
+    }
+  }
+  EXPECT_LE(worst_step, 5.0) << "joint " << worst_joint << " from point " << worst_pair << " to "
+                             << (worst_pair + 1) % n;
+  RecordProperty("max_joint_step_deg", std::to_string(worst_step));
+  RecordProperty("max_fk_error_mm", std::to_string(worst_fk_mm));
+  RecordProperty("max_body_lean_deg",
+                 std::to_string(report.at("frames").at("max_body_lean_deg").get<double>()));
+  std::cerr << "boot on kuka_kr6_r700: " << n << " points, largest joint step " << worst_step
+            << " deg (joint " << worst_joint << ", " << worst_pair << " -> " << (worst_pair + 1) % n
+            << "), FK error " << worst_fk_mm << " mm / " << worst_fk_rad << " rad\n";
 }
 
 }  // namespace

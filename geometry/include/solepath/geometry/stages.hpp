@@ -98,6 +98,17 @@ struct FramesOptions {
   double tilt_deg = 0;             ///< tilt toward the left of the travel seen from above
   double standoff_mm = 0;          ///< TCP this far out along the normal (config: tool.standoff_mm)
   double smooth_mm = 0;            ///< surface: tool axis = normals averaged along the path (Gaussian sigma, mm); 0 = none
+  /// surface: where the gun's body (below) would meet the sole, lean the tool axis away by the
+  /// smallest angle that clears it, blended in and out along the path with Gaussian weights of
+  /// this standard deviation (mm of arc length) so the wrist can follow; 0 = off. Needs the
+  /// sole's ray caster (make_frames' `sole`).
+  double clear_body_mm = 0;
+  /// The gun's body, a cylinder on the tool axis from nozzle_length_mm behind the TCP to
+  /// nozzle_length_mm + body_length_mm (config: tool.body_radius_mm, tool.body_length_mm,
+  /// tool.nozzle_length_mm, the same body export's safety check tests); radius 0 = no body.
+  double body_radius_mm = 15;
+  double body_length_mm = 150;
+  double nozzle_length_mm = 10;
   void validate() const;
 };
 
@@ -105,6 +116,10 @@ struct FramesOptions {
 /// smooth_mm when set), x along the tangent projected
 /// onto the tangent plane (spin "tangent") or the sole's +x projected (spin "fixed"), y = z x x.
 /// paper: the seed paper's three-point method with its errata fixed (PAPER.md), tangent on y.
-ToolPath make_frames(const RimPath& path, const SoleFrame& frame, const FramesOptions& options);
+/// surface with clear_body_mm: the axis leans away from the sole where the gun's body would
+/// meet it (docs/stages/frames.md). `sole`: the ray caster of the mesh the path lies on (mesh frame), needed only for
+/// clear_body_mm > 0 (std::invalid_argument without it).
+ToolPath make_frames(const RimPath& path, const SoleFrame& frame, const FramesOptions& options,
+                     const RayCaster* sole = nullptr);
 
 }  // namespace solepath::geometry

@@ -73,6 +73,10 @@ struct ToolPath {
   bool spin_free = false;
   int flips = 0;               ///< sign changes of the approach vector (paper method)
   double max_normal_error_deg = 0;
+  /// frames.clear_body_mm: points whose tool axis was leaned (by more than 1 deg) away from the
+  /// sole so that the gun's body clears it, and the largest lean (deg, from the axis before).
+  int body_leaned_points = 0;
+  double max_body_lean_deg = 0;
 };
 
 }  // namespace solepath::geometry

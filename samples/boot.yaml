@@ -1,0 +1,33 @@
+# The boot in ../shared/data/boot/ ("Boot" by inciprocal, CC BY 4.0; metres, tread along -y) on
+# the KUKA KR 6 R700 (issue 5): glue round the tread side's rim, the sole placed automatically.
+#   solepath run ../shared/data/boot/boot.obj -c samples/boot.yaml -o out
+# Measured (BootRim.JobFileServesEveryPointWithin5DegAndWritesThePrograms): 208 points, every
+# one on one branch, largest joint step 3.7 deg (the closing step 1.8 deg), the 30 mm x 150 mm
+# gun body clear of the heel breast, the KRL programs written.
+robot: kuka_kr6_r700    # a small arm (700 mm reach) for a 307 mm boot: see cell.table_z_mm
+orient:
+  up: "-y"              # the tread side: orient's automatic choice is not confident on a whole boot
+extract_rim:
+  normal_radius_mm: 5   # the tread turns by up to 40 deg within 2 mm; 5 mm is what the rim tests use
+frames:
+  spin: optimal         # a round nozzle: ik chooses the turn about its axis
+  # The tread's normals jump 20-40 deg between neighbouring points and the heel breast stands
+  # nearly vertical: the tool axis follows the normals averaged over 32 mm of the path instead
+  # (16-24 mm leave a 10-12 deg wrist step; docs/stages/frames.md).
+  smooth_mm: 32
+  # At the 17 mm heel breast the gun's body (tool.body_*) would meet the heel: the axis leans
+  # away there (up to 49 deg, over the sole's edge), blended in and out with a 48 mm Gaussian so
+  # the wrist's steps stay within ik.max_step_deg (24-32 mm pass at some table heights only).
+  clear_body_mm: 48
+ik:
+  max_step_deg: 5       # issue 5's bound on every joint step, the closing one included
+cell:
+  part_pose: auto       # placed by the search (docs/stages/ik.md)
+  # The table 300 mm above the robot's base: at 0 and 100 mm no place serves the whole rim on
+  # one branch within 5 deg steps (the wrist nears its singularity or a joint its limit); 200,
+  # 250, 300, 350 and 400 mm all do, 300 is the middle.
+  table_z_mm: 300
+tool:
+  body_radius_mm: 15    # the default gun (docs/safety.md), checked against the boot before export
+  body_length_mm: 150
+  nozzle_length_mm: 10

@@ -1,0 +1,47 @@
+// The gun body's wire cage against a flat top, where when it cuts is known in closed form.
+#include "geometry/shapes.hpp"
+#include "solepath/geometry/tool_body.hpp"
+#include "test_common.hpp"
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+namespace solepath::geometry {
+namespace {
+
+// A TCP on the flat top (z = 12) of a wide prism, the body tilted by theta from the top's normal:
+// its end next to the nozzle, a disc of radius r at `near` behind the TCP, dips lowest by
+// r sin(theta) below its centre, which stands near cos(theta) above the top. So the body first
+// meets the top at tan(theta) = near / r; the rest of it lies farther up.
+TEST(ToolBody, CutsAFlatTopExactlyWhereTheTiltedEndDipsIntoIt) {
+  constexpr double height = 12, r = 15, near = 10, far = 160;
+  RayCaster caster(std::make_shared<const TriMesh>(test::disk_prism(400, height, 64)));
+  const Eigen::Vector3d tcp(0, 0, height);
+  const double critical = std::atan(near / r);
+  for (const double azimuth : {0.0, 0.7, 2.0, 4.0}) {  // which way the body leans, round z
+    const Eigen::Vector3d lean_to(std::cos(azimuth), std::sin(azimuth), 0);
+    for (const double delta : {-0.02, 0.02}) {  // rad either side of the critical tilt
+      const double theta = critical + delta;
+      const Eigen::Vector3d axis = std::cos(theta) * Eigen::Vector3d::UnitZ() + std::sin(theta) * lean_to;
+      int rays = 0;
+      const double depth = body_cut(caster, tcp, axis, axis.unitOrthogonal(), {r, near, far}, false, &rays);
+      EXPECT_GT(rays, 2 * 12) << "the cage casts its lines and rings";
+      if (delta < 0) {
+        EXPECT_EQ(depth, -1) << "azimuth " << azimuth << ", tilt " << theta;
+      } else {
+        // The cage finds the cut at the end next to the nozzle: `near` behind the TCP along the
+        // axis (the end face), or a little more (a line along the side, just past the end).
+        EXPECT_GE(depth, near - 1e-9) << "azimuth " << azimuth << ", tilt " << theta;
+        EXPECT_LE(depth, near + 1.0) << "azimuth " << azimuth << ", tilt " << theta;
+        EXPECT_GE(body_cut(caster, tcp, axis, axis.unitOrthogonal(), {r, near, far}, true), 0)
+            << "first_only sees the same cut";
+      }
+    }
+  }
+  // Square to the top with the end resting 0.05 mm above it: clear.
+  EXPECT_EQ(body_cut(caster, tcp, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), {r, 0.05, far}, false), -1);
+}
+
+}  // namespace
+}  // namespace solepath::geometry
