@@ -2,7 +2,7 @@
 # the KUKA KR 6 R700 (issue 5): glue round the tread side's rim, the sole placed automatically.
 #   solepath run ../shared/data/boot/boot.obj -c samples/boot.yaml -o out
 # Measured (BootRim.JobFileServesEveryPointWithin5DegAndWritesThePrograms): 208 points, every
-# one on one branch, largest joint step 3.7 deg (the closing step 1.8 deg), the 30 mm x 150 mm
+# one on one branch, largest joint step 3.9 deg (the closing step 1.7 deg), the 30 mm x 150 mm
 # gun body clear of the heel breast, the KRL programs written.
 robot: kuka_kr6_r700    # a small arm (700 mm reach) for a 307 mm boot: see cell.table_z_mm
 orient:
@@ -17,15 +17,15 @@ frames:
   smooth_mm: 32
   # At the 17 mm heel breast the gun's body (tool.body_*) would meet the heel: the axis leans
   # away there (up to 49 deg, over the sole's edge), blended in and out with a 48 mm Gaussian so
-  # the wrist's steps stay within ik.max_step_deg (24-32 mm pass at some table heights only).
+  # the wrist's steps stay within ik.max_step_deg (with 24 or 32 mm no place does at 300 mm).
   clear_body_mm: 48
 ik:
   max_step_deg: 5       # issue 5's bound on every joint step, the closing one included
 cell:
   part_pose: auto       # placed by the search (docs/stages/ik.md)
-  # The table 300 mm above the robot's base: at 0 and 100 mm no place serves the whole rim on
-  # one branch within 5 deg steps (the wrist nears its singularity or a joint its limit); 200,
-  # 250, 300, 350 and 400 mm all do, 300 is the middle.
+  # The table 300 mm above the robot's base: 250, 300 and 350 mm serve the whole rim on one
+  # branch within 5 deg steps (largest 4.9, 3.9, 3.8 deg); at 0, 100, 200 and 400 mm no place
+  # does (the wrist nears its singularity or a joint its limit). 300 is the middle.
   table_z_mm: 300
 tool:
   body_radius_mm: 15    # the default gun (docs/safety.md), checked against the boot before export

@@ -74,21 +74,23 @@ Eigen::Matrix3d frame_from_xz(const Eigen::Vector3d& x, const Eigen::Vector3d& z
   return R;
 }
 
-/// The path's normals averaged along it with Gaussian weights of standard deviation `sigma` (mm
-/// of arc length, cyclic round the closed rim), over +-3 sigma: on a tread or over a step the
-/// surface's normal turns faster than a robot's wrist can follow at the path's spacing.
-std::vector<Eigen::Vector3d> smoothed_normals(const RimPath& path, double sigma) {
-  const std::size_t n = path.normals.size();
+/// Unit vectors of the path's points (its normals, its tangents) averaged along it with Gaussian
+/// weights of standard deviation `sigma` (mm of arc length, cyclic round the closed rim), over
+/// +-3 sigma: on a tread or over a step the surface's normal turns faster than a robot's wrist
+/// can follow at the path's spacing.
+std::vector<Eigen::Vector3d> smoothed_along(const RimPath& path, const std::vector<Eigen::Vector3d>& values,
+                                            double sigma) {
+  const std::size_t n = values.size();
   std::vector<Eigen::Vector3d> out(n);
   for (std::size_t i = 0; i < n; ++i) {
-    Eigen::Vector3d sum = path.normals[i];
+    Eigen::Vector3d sum = values[i];
     for (int side : {-1, 1}) {
       for (std::size_t k = 1; 2 * k < n; ++k) {
         const std::size_t j = (i + n + side * static_cast<std::ptrdiff_t>(k)) % n;
         double ds = std::abs(path.s[j] - path.s[i]);
         ds = std::min(ds, path.length - ds);
         if (ds > 3 * sigma) break;
-        sum += std::exp(-0.5 * (ds / sigma) * (ds / sigma)) * path.normals[j];
+        sum += std::exp(-0.5 * (ds / sigma) * (ds / sigma)) * values[j];
       }
     }
     out[i] = sum.normalized();
@@ -185,7 +187,26 @@ void lean_away(const RimPath& path, const std::vector<Eigen::Vector3d>& tcp,
   const std::size_t n = axes.size();
   const double sigma = o.clear_body_mm;
   const std::vector<Eigen::Vector3d> base = axes;
-  std::vector<Eigen::Vector3d> asked(n, Eigen::Vector3d::Zero()), lean(n, Eigen::Vector3d::Zero());
+  // Leans are kept in each point's own frame - components along the path's direction and across
+  // it, square to the axis before leaning - so that a lean spread to a neighbour round a curve
+  // leans it the same way relative to the path (outward stays outward), not the same way in space.
+  // The direction is the tangent averaged over sigma: on a tread the point-to-point tangent swings
+  // by tens of degrees, and a lean spread in frames that swing with it would swing too.
+  const std::vector<Eigen::Vector3d> direction = smoothed_along(path, path.tangents, sigma);
+  std::vector<Eigen::Vector3d> along(n), across(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Vector3d t = direction[i] - direction[i].dot(base[i]) * base[i];
+    if (t.norm() < 1e-9) t = base[i].unitOrthogonal();
+    along[i] = t.normalized();
+    across[i] = base[i].cross(along[i]);
+  }
+  auto to_local = [&](std::size_t i, const Eigen::Vector3d& v) {
+    return Eigen::Vector2d(v.dot(along[i]), v.dot(across[i]));
+  };
+  auto to_space = [&](std::size_t i, const Eigen::Vector2d& c) {
+    return Eigen::Vector3d(c.x() * along[i] + c.y() * across[i]);
+  };
+  std::vector<Eigen::Vector2d> asked(n, Eigen::Vector2d::Zero()), lean(n, Eigen::Vector2d::Zero());
   auto cyclic_distance = [&](std::size_t i, std::size_t j) {
     const double ds = std::abs(path.s[j] - path.s[i]);
     return std::min(ds, path.length - ds);
@@ -200,11 +221,11 @@ void lean_away(const RimPath& path, const std::vector<Eigen::Vector3d>& tcp,
       if (more.isZero()) continue;  // nothing clears here: export will say so
       // Rotation vectors of small leans about nearly the same point add (to first order); the
       // re-test of the next round corrects what that approximation leaves.
-      asked[i] = lean[i] + more;
+      asked[i] = lean[i] + to_local(i, more);
       any = true;
     }
     if (!any) break;
-    std::vector<Eigen::Vector3d> spread(n, Eigen::Vector3d::Zero());
+    std::vector<Eigen::Vector2d> spread(n, Eigen::Vector2d::Zero());
     for (std::size_t i = 0; i < n; ++i) {
       if (asked[i].isZero()) continue;
       for (std::size_t j = 0; j < n; ++j) {
@@ -214,7 +235,7 @@ void lean_away(const RimPath& path, const std::vector<Eigen::Vector3d>& tcp,
       }
     }
     for (std::size_t i = 0; i < n; ++i) {
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
       double weights = 0;
       for (std::size_t j = 0; j < n; ++j) {
         const double ds = cyclic_distance(i, j);
@@ -224,7 +245,7 @@ void lean_away(const RimPath& path, const std::vector<Eigen::Vector3d>& tcp,
         weights += g;
       }
       lean[i] = sum / weights;
-      axes[i] = rotated(lean[i], base[i]);
+      axes[i] = rotated(to_space(i, lean[i]), base[i]);
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -257,7 +278,7 @@ ToolPath surface_frames(const RimPath& path, const SoleFrame& frame, const Frame
        Eigen::AngleAxisd(-options.tilt_deg * kDeg, Eigen::Vector3d::UnitX()))
           .toRotationMatrix();
   std::vector<Eigen::Vector3d> axes =
-      options.smooth_mm > 0 ? smoothed_normals(path, options.smooth_mm) : path.normals;
+      options.smooth_mm > 0 ? smoothed_along(path, path.normals, options.smooth_mm) : path.normals;
   if (options.clear_body_mm > 0 && options.body_radius_mm > 0) {
     if (!sole) throw std::invalid_argument("clear_body_mm needs the sole's mesh (ray caster)");
     std::vector<Eigen::Vector3d> tcp(path.points.size());
