@@ -272,6 +272,8 @@ TEST(BootRim, JobFileServesEveryPointWithin5DegAndWritesThePrograms) {
   const auto& ik = report.at("ik");
   EXPECT_EQ(ik.at("unreachable").get<int>(), 0);
   EXPECT_LT(ik.at("max_fk_error_mm").get<double>(), tol::fk_ik_mm);
+  // No joint winds a whole turn round the closed rim (the cable wind-up the issue warns of).
+  for (int turns : ik.at("closing_turns").get<std::vector<int>>()) EXPECT_EQ(turns, 0);
 
   // The programs: the KUKA set, on disk, and the safety check passed with the default body.
   EXPECT_TRUE(report.at("safety").at("safe").get<bool>());
