@@ -341,10 +341,15 @@ RimPath resample(const Rim& rim, const RayCaster& caster, const SoleFrame& frame
   RimPath path;
   path.length = length;
   for (int k = 0; k < count; ++k) {
-    const detail::SurfacePoint hit =
-        walls[k] ? *detail::wall_point(caster, patches, frame, walls[k]->from, walls[k]->direction,
-                                       walls[k]->z, walls[k]->reach, options.normal_radius_mm)
-                 : cast(s_points[k], options.normal_radius_mm, k);
+    // A wall point's ray is cast again as the walk cast it, so it hits again (the same ray).
+    const auto on_wall =
+        walls[k] ? detail::wall_point(caster, patches, frame, walls[k]->from, walls[k]->direction,
+                                      walls[k]->z, walls[k]->reach, options.normal_radius_mm)
+                 : std::nullopt;
+    if (walls[k] && !on_wall) {
+      throw std::logic_error("point " + std::to_string(k) + ": the wall ray the walk found misses");
+    }
+    const detail::SurfacePoint hit = on_wall ? *on_wall : cast(s_points[k], options.normal_radius_mm, k);
     path.points.push_back(hit.point);
     path.normals.push_back(hit.normal);
     path.s.push_back(s_points[k] - s_start);  // arc position along the rim
