@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace solepath::geometry {
 
@@ -10,7 +11,7 @@ namespace {
 
 // The cage's spacing round and along the cylinder: a cut smaller than one cell can be missed.
 constexpr double kRaySpacingMm = 3;
-constexpr double kRingSpacingMm = 2.5;
+constexpr double kRingSpacingMm = 5;
 constexpr int kMinGenerators = 12;
 
 }  // namespace
@@ -29,6 +30,9 @@ double body_cut(const RayCaster& sole, const Eigen::Vector3d& tcp, const Eigen::
     const double a = 2 * std::numbers::pi * k / count;
     return radius * (std::cos(a) * x + std::sin(a) * y);
   };
+  // The points round the body at its radius, once: every ring and every line uses them.
+  std::vector<Eigen::Vector3d> rim(generators + 1);
+  for (int k = 0; k <= generators; ++k) rim[k] = around(r, k, generators);
   double depth = -1;
   // Returns true when the search may stop.
   auto cast = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
@@ -46,21 +50,20 @@ double body_cut(const RayCaster& sole, const Eigen::Vector3d& tcp, const Eigen::
     if (cast(near_end + around(r, k, 8), near_end + around(r, k + 4, 8))) return depth;
   }
   if (cast(far_end, near_end)) return depth;
-  for (const double radius : {r, r / 2}) {
-    const int count = radius == r ? generators : std::max(6, generators / 2);
-    for (int k = 0; k < count; ++k) {
-      const Eigen::Vector3d o = around(radius, k, count);
-      if (cast(far_end + o, near_end + o)) return depth;
-    }
+  for (int k = 0; k < generators; ++k) {
+    if (cast(far_end + rim[k], near_end + rim[k])) return depth;
+  }
+  const int inner = std::max(6, generators / 2);
+  for (int k = 0; k < inner; ++k) {
+    const Eigen::Vector3d o = around(r / 2, k, inner);
+    if (cast(far_end + o, near_end + o)) return depth;
   }
   // Rings round the body, from the nozzle's end.
   const int rings = std::max(1, static_cast<int>(std::ceil(length / kRingSpacingMm)));
   for (int m = 0; m <= rings; ++m) {
     const Eigen::Vector3d centre = near_end + (far_end - near_end) * (double(m) / rings);
     for (int k = 0; k < generators; ++k) {
-      if (cast(centre + around(r, k, generators), centre + around(r, k + 1, generators))) {
-        return depth;
-      }
+      if (cast(centre + rim[k], centre + rim[k + 1])) return depth;
     }
   }
   return depth;

@@ -17,7 +17,7 @@ struct BodyCylinder {
 /// How far behind the TCP, along `out_axis` (unit, from the surface toward the gun), the deepest
 /// hit of the cage's rays lies, or -1 when the cage meets nothing. The cage: generator lines
 /// along the cylinder at its radius (every 3 mm round it, at least 12), at half of it and on the
-/// axis, rings round it every 2.5 mm (both ends included), and four diameters across the end next
+/// axis, rings round it every 5 mm (both ends included), and four diameters across the end next
 /// to the nozzle. A surface that enters the cylinder crosses its boundary along a curve, which
 /// crosses a wire unless it stays within one cell of the cage. `radial`: unit, square to
 /// `out_axis`, where the generators start. `first_only`: stop at the first hit (its depth; the
