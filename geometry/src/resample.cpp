@@ -233,12 +233,18 @@ RimPath resample(const Rim& rim, const RayCaster& caster, const SoleFrame& frame
     if (!lo.second || !hi.second || (*lo.second - last).norm() >= c || (*hi.second - last).norm() < c) {
       return std::nullopt;
     }
+    double u_lo = 0, u_hi = 1;
     for (int it = 0; it < 32; ++it) {  // a wall < 100 mm tall: below 3e-8 mm
-      const double u = 0.5 * (lo.first.z - z_start) / (z_stop - z_start) +
-                       0.5 * (hi.first.z - z_start) / (z_stop - z_start);
+      const double u = 0.5 * (u_lo + u_hi);
       auto mid = at(u);
       if (!mid.second) return std::nullopt;
-      ((*mid.second - last).norm() < c ? lo : hi) = mid;
+      if ((*mid.second - last).norm() < c) {
+        lo = mid;
+        u_lo = u;
+      } else {
+        hi = mid;
+        u_hi = u;
+      }
     }
     if ((*hi.second - *lo.second).norm() > 1e-3) return std::nullopt;  // the wall has a gap too
     return std::make_pair(hi.first, *hi.second);
@@ -298,7 +304,6 @@ RimPath resample(const Rim& rim, const RayCaster& caster, const SoleFrame& frame
   // (at most the hump's width, spread over the steps after it).
   s_points[0] = s_start;
   points[0] = cast(s_start, 0, 0).point;
-  walls[0].reset();
   for (int fixed = 0; fixed < count;) {
     auto miss = [&](double c) { return walk(fixed, c) - s_end; };  // > 0: too long
     const double arc_step = (s_end - s_points[fixed]) / (count - fixed);
