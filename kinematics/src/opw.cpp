@@ -95,7 +95,7 @@ SOLEPATH_IK_CLONES int opw_inverse(const OpwParameters& p, const Eigen::Isometry
   // Divisions are the IK's slowest arithmetic after the atan2 calls: each divisor is inverted once.
   const double inv_rho2 = 1 / rho2, inv_two_c2k = 1 / (2 * p.c2 * k);
   struct Arm {  // per shoulder: what the elbow and wrist solutions share
-    double q1, c1, s1, none, sin_gamma, c2_k_cos;
+    double q1, none;
     bool planar_ok;
     double cos_phi, sin_phi, cos_theta, sin_theta;
     double M00, M02, M10, M12, M20, M22;  // rows of M = Rz(-q1) R
@@ -107,14 +107,15 @@ SOLEPATH_IK_CLONES int opw_inverse(const OpwParameters& p, const Eigen::Isometry
     Arm& arm = arms[shoulder];
     const double cx1 = shoulder == 0 ? r : -r;
     arm.q1 = azimuth - (shoulder == 0 ? beta_front : beta_back);
+    double c1, s1;
     if (rho2 > 0) {
       // cos and sin of azimuth - beta, from cos/sin azimuth = (Cx, Cy)/rho, cos/sin beta =
       // (cx1, b)/rho.
-      arm.c1 = (Cx * cx1 + Cy * p.b) * inv_rho2;
-      arm.s1 = (Cy * cx1 - Cx * p.b) * inv_rho2;
+      c1 = (Cx * cx1 + Cy * p.b) * inv_rho2;
+      s1 = (Cy * cx1 - Cx * p.b) * inv_rho2;
     } else {  // wrist centre on axis 1 (b = 0): q1 is a free choice, take it as computed
-      arm.c1 = std::cos(arm.q1);
-      arm.s1 = std::sin(arm.q1);
+      c1 = std::cos(arm.q1);
+      s1 = std::sin(arm.q1);
     }
 
     // Arm plane: (u, w) from axis 2 to the wrist centre, u along the shoulder's x axis, w up.
@@ -135,16 +136,16 @@ SOLEPATH_IK_CLONES int opw_inverse(const OpwParameters& p, const Eigen::Isometry
     written += reachable ? 4 : 0;
     const double om = std::max(one_minus, 0.0), op = std::max(one_plus, 0.0);
     const double cos_gamma = (op - om) / 2;
-    arm.sin_gamma = std::sqrt(om * op);  // of |gamma|
+    const double sin_gamma = std::sqrt(om * op);  // of |gamma|
     // c2 + k cos gamma and c2 cos gamma + k, each from the side of 1 +- cos gamma that is small.
     const bool folded = cos_gamma < 0;
-    arm.c2_k_cos = folded ? (p.c2 - k) + k * op : (p.c2 + k) - k * om;
+    const double c2_k_cos = folded ? (p.c2 - k) + k * op : (p.c2 + k) - k * om;
     const double c2_cos_k = folded ? (k - p.c2) + p.c2 * op : (p.c2 + k) - p.c2 * om;
     // gamma / 2, delta (the angle at axis 2 between the upper arm and the line to the wrist
     // centre) and A (the direction of the wrist centre from axis 2, from vertical).
     const int at = 3 * shoulder;
     plane_y[at] = std::sqrt(om), plane_x[at] = std::sqrt(op);
-    plane_y[at + 1] = k * arm.sin_gamma, plane_x[at + 1] = arm.c2_k_cos;
+    plane_y[at + 1] = k * sin_gamma, plane_x[at + 1] = c2_k_cos;
     plane_y[at + 2] = u, plane_x[at + 2] = w;
 
     // m23 = A - psi3 + sigma (|gamma| - |delta|): cos/sin of A - psi3 and of |gamma| - |delta|
@@ -156,12 +157,12 @@ SOLEPATH_IK_CLONES int opw_inverse(const OpwParameters& p, const Eigen::Isometry
       arm.cos_phi = (w * p.c3 + u * p.a2) * inv_Lk;
       arm.sin_phi = (u * p.c3 - w * p.a2) * inv_Lk;
       const double inv_norm =
-          1 / std::sqrt(c2_cos_k * c2_cos_k + p.c2 * p.c2 * arm.sin_gamma * arm.sin_gamma);
+          1 / std::sqrt(c2_cos_k * c2_cos_k + p.c2 * p.c2 * sin_gamma * sin_gamma);
       arm.cos_theta = c2_cos_k * inv_norm;
-      arm.sin_theta = p.c2 * arm.sin_gamma * inv_norm;
+      arm.sin_theta = p.c2 * sin_gamma * inv_norm;
     }
-    arm.M00 = arm.c1 * R(0, 0) + arm.s1 * R(1, 0), arm.M02 = arm.c1 * R(0, 2) + arm.s1 * R(1, 2);
-    arm.M10 = -arm.s1 * R(0, 0) + arm.c1 * R(1, 0), arm.M12 = -arm.s1 * R(0, 2) + arm.c1 * R(1, 2);
+    arm.M00 = c1 * R(0, 0) + s1 * R(1, 0), arm.M02 = c1 * R(0, 2) + s1 * R(1, 2);
+    arm.M10 = -s1 * R(0, 0) + c1 * R(1, 0), arm.M12 = -s1 * R(0, 2) + c1 * R(1, 2);
     arm.M20 = R(2, 0), arm.M22 = R(2, 2);
   }
   fast_atan2_n(plane_y, plane_x, plane_angle);
