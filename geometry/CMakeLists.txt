@@ -6,7 +6,7 @@ file(GLOB GEOMETRY_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(solepath_geometry STATIC ${GEOMETRY_SOURCES})
 add_library(solepath::geometry ALIAS solepath_geometry)
 target_include_directories(solepath_geometry PUBLIC include)
-target_link_libraries(solepath_geometry PUBLIC Eigen3::Eigen
+target_link_libraries(solepath_geometry PUBLIC Eigen3::Eigen solepath::options
   PRIVATE CGAL::CGAL embree solepath_warnings)
 # GCC 12 reports false positives from inlined CGAL/Boost internals in this one file.
 set_source_files_properties(src/cgal_ops.cpp PROPERTIES

@@ -2,7 +2,7 @@
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/stages/*.cpp)
 list(REMOVE_ITEM PIPELINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 add_library(solepath_pipeline STATIC ${PIPELINE_SOURCES})
 add_library(solepath::pipeline ALIAS solepath_pipeline)

@@ -13,16 +13,6 @@ namespace solepath::geometry {
 
 namespace {
 
-void require_range(double value, double lo, double hi, const char* name, bool lo_open = true) {
-  const bool ok = std::isfinite(value) && (lo_open ? value > lo : value >= lo) && value <= hi;
-  if (!ok) {
-    std::ostringstream message;
-    message << name << " = " << value << ": must be " << (lo_open ? "> " : ">= ") << lo
-            << " and <= " << hi;
-    throw std::invalid_argument(message.str());
-  }
-}
-
 std::string describe_sections(const std::vector<double>& heights,
                               const std::vector<detail::SectionResult>& sections) {
   int loops = 0, open = 0;
@@ -57,7 +47,7 @@ void outline_from_sections(const TriMesh& mesh, const Eigen::Isometry3d& T_sole_
   // Planes below the top (the bonding surface's highest point), never on the bottom face.
   std::vector<double> heights;
   const double floor = z_min + 1e-6 * (z_top - z_min);
-  if (options.method == "section") {
+  if (options.method == RimMethod::section) {
     heights.push_back(std::max(floor, z_top - options.section_depth_mm));
   } else {
     for (double depth = options.section_step_mm / 2; depth <= options.outline_depth_mm;
@@ -154,18 +144,7 @@ void outline_from_boundary(const TriMesh& mesh, const Eigen::Isometry3d& T_sole_
 
 }  // namespace
 
-void ExtractRimOptions::validate() const {
-  if (method != "outline" && method != "section" && method != "boundary") {
-    throw std::invalid_argument("method = '" + method + "': must be outline, section or boundary");
-  }
-  require_range(inset_mm, 0, 1000, "inset_mm");
-  require_range(outline_depth_mm, 0, 1000, "outline_depth_mm");
-  require_range(section_step_mm, 0.01, 1000, "section_step_mm", false);
-  require_range(section_depth_mm, 0, 1000, "section_depth_mm");
-  require_range(outline_tolerance_mm, 0, 1, "outline_tolerance_mm", false);
-  require_range(drape_spacing_mm, 0.001, 100, "drape_spacing_mm", false);
-  require_range(normal_radius_mm, 0, 50, "normal_radius_mm", false);
-}
+void ExtractRimOptions::validate() const { options::check_fields(*this); }
 
 Rim extract_rim(const RayCaster& caster, const SoleFrame& frame, const ExtractRimOptions& options) {
   options.validate();
@@ -180,9 +159,9 @@ Rim extract_rim(const RayCaster& caster, const SoleFrame& frame, const ExtractRi
   if (!(z_top - z_min > 0)) throw std::runtime_error("the mesh is flat along the sole's z");
 
   Rim result;
-  result.method = options.method;
+  result.method = std::string(to_string(options.method));
   result.top_z = z_top;
-  if (options.method == "boundary") {
+  if (options.method == RimMethod::boundary) {
     outline_from_boundary(caster.mesh(), T_sole_mesh, result);
   } else {
     outline_from_sections(caster.mesh(), T_sole_mesh, z_min, z_top, options, result);

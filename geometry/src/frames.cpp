@@ -11,49 +11,20 @@
 namespace solepath::geometry {
 
 void FramesOptions::validate() const {
-  if (method != "surface" && method != "paper") {
-    throw std::invalid_argument("method = '" + method + "': must be 'surface' or 'paper'");
-  }
-  if (spin != "tangent" && spin != "fixed" && spin != "optimal") {
-    throw std::invalid_argument("spin = '" + spin + "': must be 'tangent', 'fixed' or 'optimal'");
-  }
-  auto check_angle = [](double value, const char* name) {
-    if (!std::isfinite(value) || std::abs(value) >= 60) {
-      throw std::invalid_argument(std::string(name) + " = " + std::to_string(value) +
-                                  ": must be within +-60 deg");
-    }
-  };
-  check_angle(lead_deg, "lead_deg");
-  check_angle(tilt_deg, "tilt_deg");
-  if (!std::isfinite(standoff_mm) || standoff_mm < 0) {
-    throw std::invalid_argument("standoff_mm = " + std::to_string(standoff_mm) +
-                                ": must be zero or positive");
-  }
-  if (method == "paper" && (lead_deg != 0 || tilt_deg != 0)) {
+  options::check_fields(*this);
+  if (method == FramesMethod::paper && (lead_deg != 0 || tilt_deg != 0)) {
     throw std::invalid_argument("lead_deg and tilt_deg apply to method 'surface' only");
   }
-  if (!std::isfinite(smooth_mm) || smooth_mm < 0 || smooth_mm > 1000) {
-    throw std::invalid_argument("smooth_mm = " + std::to_string(smooth_mm) + ": must be 0..1000");
-  }
-  if (method == "paper" && smooth_mm != 0) {
+  if (method == FramesMethod::paper && smooth_mm != 0) {
     throw std::invalid_argument("smooth_mm applies to method 'surface' only");
   }
-  if (!std::isfinite(clear_body_mm) || clear_body_mm < 0 || clear_body_mm > 1000) {
-    throw std::invalid_argument("clear_body_mm = " + std::to_string(clear_body_mm) +
-                                ": must be 0..1000");
-  }
-  if (method == "paper" && clear_body_mm != 0) {
+  if (method == FramesMethod::paper && clear_body_mm != 0) {
     throw std::invalid_argument("clear_body_mm applies to method 'surface' only");
   }
-  if (clear_body_mm > 0) {
-    if (!std::isfinite(body_radius_mm) || body_radius_mm < 0 || !std::isfinite(nozzle_length_mm) ||
-        nozzle_length_mm < 0 || !std::isfinite(body_length_mm) ||
-        (body_radius_mm > 0 && !(body_length_mm > 0))) {
-      throw std::invalid_argument("clear_body_mm needs a valid tool body (body_radius_mm = " +
-                                  std::to_string(body_radius_mm) + ", body_length_mm = " +
-                                  std::to_string(body_length_mm) + ", nozzle_length_mm = " +
-                                  std::to_string(nozzle_length_mm) + ")");
-    }
+  if (clear_body_mm > 0 && body_radius_mm > 0 && !(body_length_mm > 0)) {
+    throw std::invalid_argument("clear_body_mm needs a valid tool body (body_radius_mm = " +
+                                std::to_string(body_radius_mm) + ", body_length_mm = " +
+                                std::to_string(body_length_mm) + ")");
   }
 }
 
@@ -267,7 +238,7 @@ ToolPath surface_frames(const RimPath& path, const SoleFrame& frame, const Frame
   out.method = "surface";
   out.tangent_axis = "x";
   // optimal: the tangent spin as the starting point; ik chooses the turn about z per point.
-  out.spin_free = options.spin == "optimal";
+  out.spin_free = options.spin == SpinRule::optimal;
   const Eigen::Isometry3d T_sole_mesh = frame.T_mesh_sole.inverse();
   const Eigen::Vector3d toe_mesh = frame.T_mesh_sole.linear().col(0);
   // Lead tilts the tool about its y axis, tilt about its x axis; signs per DESIGN.md's
@@ -289,7 +260,7 @@ ToolPath surface_frames(const RimPath& path, const SoleFrame& frame, const Frame
   }
   for (std::size_t i = 0; i < path.points.size(); ++i) {
     const Eigen::Vector3d z = -axes[i];
-    const Eigen::Vector3d along = options.spin == "fixed" ? toe_mesh : path.tangents[i];
+    const Eigen::Vector3d along = options.spin == SpinRule::fixed ? toe_mesh : path.tangents[i];
     Eigen::Vector3d x = along - along.dot(z) * z;
     if (x.norm() < 1e-9) {
       throw std::runtime_error("point " + std::to_string(i) +
@@ -315,7 +286,7 @@ ToolPath paper_frames(const RimPath& path, const SoleFrame& frame, const FramesO
   out.tangent_axis = "y";
   // The paper fixes the spin by its tangent; optimal leaves it to ik as for surface frames (the
   // approach vector, which is what the paper's method is about, stays).
-  out.spin_free = options.spin == "optimal";
+  out.spin_free = options.spin == SpinRule::optimal;
   const Eigen::Isometry3d T_sole_mesh = frame.T_mesh_sole.inverse();
   const std::size_t n = path.points.size();
   // For a path counter-clockwise seen from the tool the triple's normal points toward the tool.
@@ -357,7 +328,7 @@ ToolPath make_frames(const RimPath& path, const SoleFrame& frame, const FramesOp
                      const RayCaster* sole) {
   options.validate();
   if (path.points.size() < 3) throw std::runtime_error("the path has fewer than 3 points");
-  return options.method == "paper" ? paper_frames(path, frame, options)
+  return options.method == FramesMethod::paper ? paper_frames(path, frame, options)
                                    : surface_frames(path, frame, options, sole);
 }
 

@@ -11,33 +11,9 @@
 namespace solepath::geometry {
 
 void ResampleOptions::validate() const {
-  if (!std::isfinite(spacing_mm) || spacing_mm < 0) {
-    throw std::invalid_argument("spacing_mm = " + std::to_string(spacing_mm) +
-                                ": must be positive");
-  }
-  if (points < 0) {
-    throw std::invalid_argument("points = " + std::to_string(points) + ": must be positive");
-  }
-  // Bounds that keep a typing slip from asking for millions of points (a sole's rim is < 2 m).
-  if (spacing_mm > 0 && spacing_mm < 0.01) {
-    throw std::invalid_argument("spacing_mm = " + std::to_string(spacing_mm) +
-                                ": must be at least 0.01");
-  }
-  if (points > 100000) {
-    throw std::invalid_argument("points = " + std::to_string(points) + ": must be at most 100000");
-  }
+  options::check_fields(*this);
   if ((spacing_mm > 0) == (points > 0)) {
     throw std::invalid_argument("set exactly one of spacing_mm and points");
-  }
-  if (points > 0 && points < 3) {
-    throw std::invalid_argument("points = " + std::to_string(points) + ": a loop needs at least 3");
-  }
-  if (start != "heel" && start != "toe" && start != "medial" && start != "lateral") {
-    throw std::invalid_argument("start = '" + start + "': must be heel, toe, medial or lateral");
-  }
-  if (!std::isfinite(normal_radius_mm) || normal_radius_mm < 0 || normal_radius_mm > 50) {
-    throw std::invalid_argument("normal_radius_mm = " + std::to_string(normal_radius_mm) +
-                                ": must be 0..50");
   }
 }
 
@@ -93,12 +69,12 @@ double crossing_position(const std::vector<Eigen::Vector2d>& xy, const std::vect
   return best_s;
 }
 
-double start_position(const std::string& rule, const std::vector<Eigen::Vector2d>& xy,
+double start_position(StartRule rule, const std::vector<Eigen::Vector2d>& xy,
                       const std::vector<double>& s_vertex, double length) {
   const std::size_t n = xy.size();
   std::vector<double> x(n);
-  for (std::size_t i = 0; i < n; ++i) x[i] = rule == "toe" ? -xy[i].x() : xy[i].x();
-  if (rule == "heel" || rule == "toe") return heel_position(x, s_vertex, length);
+  for (std::size_t i = 0; i < n; ++i) x[i] = rule == StartRule::toe ? -xy[i].x() : xy[i].x();
+  if (rule == StartRule::heel || rule == StartRule::toe) return heel_position(x, s_vertex, length);
   // Medial / lateral: at the middle of the sole's length, the arch side is the one whose rim
   // comes closer to the centre line of the sole's width (the arch is concave).
   Eigen::AlignedBox2d box;
@@ -116,7 +92,7 @@ double start_position(const std::string& rule, const std::vector<Eigen::Vector2d
     y_down = std::min(y_down, y);
   }
   const bool medial_is_up = (y_up - y_mid) < (y_mid - y_down);
-  const bool want_up = (rule == "medial") == medial_is_up;
+  const bool want_up = (rule == StartRule::medial) == medial_is_up;
   return want_up ? s_up : s_down;
 }
 

@@ -210,7 +210,7 @@ geometry::TriMesh reconstruct_scan(const std::string& path, const std::vector<Ei
   std::vector<double> scales;
   std::vector<const char*> names;
   for (const auto& unit : kUnits) {
-    if (options.units == "auto" || options.units == unit.name) {
+    if (options.units == Units::automatic || to_string(options.units) == unit.name) {
       scales.push_back(unit.to_mm);
       names.push_back(unit.name);
     }
@@ -228,8 +228,8 @@ geometry::TriMesh reconstruct_scan(const std::string& path, const std::vector<Ei
   }
   request.unit_scales = scales.data();
   request.unit_count = scales.size();
-  request.min_size_mm = options.units == "auto" ? kSoleMinMm : 0;
-  request.max_size_mm = options.units == "auto" ? kSoleMaxMm : INFINITY;
+  request.min_size_mm = options.units == Units::automatic ? kSoleMinMm : 0;
+  request.max_size_mm = options.units == Units::automatic ? kSoleMaxMm : INFINITY;
   request.outlier_k = options.scan_outlier_k;
   request.outlier_std = options.scan_outlier_std;
   request.voxel_mm = options.scan_voxel_mm;
@@ -237,7 +237,7 @@ geometry::TriMesh reconstruct_scan(const std::string& path, const std::vector<Ei
   request.floor_distance_mm = options.scan_floor_distance_mm;
   request.cluster_mm = options.scan_cluster_mm;
   request.smooth_mm = options.scan_smooth_mm;
-  request.surface = options.scan_surface == "poisson" ? SOLEPATH_SCAN_POISSON : SOLEPATH_SCAN_GREEDY;
+  request.surface = options.scan_surface == ScanSurface::poisson ? SOLEPATH_SCAN_POISSON : SOLEPATH_SCAN_GREEDY;
   request.max_edge_mm = options.scan_max_edge_mm;
   request.poisson_depth = options.scan_poisson_depth;
   request.context = &sink;
@@ -255,14 +255,14 @@ geometry::TriMesh reconstruct_scan(const std::string& path, const std::vector<Ei
   result.units = names.at(static_cast<std::size_t>(request.unit_chosen));
   result.scale_to_mm = scales.at(static_cast<std::size_t>(request.unit_chosen));
   std::ostringstream why;
-  if (options.units == "auto") {
+  if (options.units == Units::automatic) {
     why << "auto chose " << result.units << ": the sole (after cleaning) is " << request.size_found
         << " mm long";
   } else {
     why << "set in the job";
   }
   result.units_reason = why.str();
-  if (options.units == "auto") result.warnings.push_back("units: " + result.units_reason);
+  if (options.units == Units::automatic) result.warnings.push_back("units: " + result.units_reason);
   for (auto& w : sink.warnings) result.warnings.push_back(std::move(w));
   return std::move(sink.mesh);
 }
@@ -276,7 +276,7 @@ void apply_units(geometry::TriMesh& mesh, const ImportOptions& options, Imported
   const double size = box.diagonal().maxCoeff();
   const std::string& path = result.path;
   if (!(size > 0)) throw FileError(path + ": the mesh has zero extent");
-  if (options.units == "auto") {
+  if (options.units == Units::automatic) {
     std::vector<const Unit*> fits;
     for (const auto& unit : kUnits) {
       const double mm = size * unit.to_mm;
@@ -299,7 +299,7 @@ void apply_units(geometry::TriMesh& mesh, const ImportOptions& options, Imported
     result.warnings.push_back("units: " + result.units_reason);
   } else {
     for (const auto& unit : kUnits) {
-      if (options.units == unit.name) {
+      if (to_string(options.units) == unit.name) {
         result.units = unit.name;
         result.scale_to_mm = unit.to_mm;
       }
@@ -364,48 +364,12 @@ detail::MappedFile::~MappedFile() {
 // ---- options and the stage ------------------------------------------------------------------
 
 void ImportOptions::validate() const {
-  auto number = [](double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-  };
-  auto positive = [&](const char* field, double v) {
-    if (!(v > 0) || !std::isfinite(v)) {
-      throw std::invalid_argument(std::string(field) + " = " + number(v) + ": must be positive");
-    }
-  };
-  bool unit_known = units == "auto";
-  for (const auto& unit : kUnits) unit_known = unit_known || units == unit.name;
-  if (!unit_known) {
-    throw std::invalid_argument("units = '" + units + "': must be auto, mm, cm, m or in");
-  }
-  if (reader != "auto" && reader != "native" && reader != "assimp") {
-    throw std::invalid_argument("reader = '" + reader + "': must be auto, native or assimp");
-  }
-  if (scan_outlier_k < 0 || scan_outlier_k > 1000) {
-    throw std::invalid_argument("scan_outlier_k = " + std::to_string(scan_outlier_k) +
-                                ": must be 0 (no outlier filter) .. 1000");
-  }
-  positive("scan_outlier_std", scan_outlier_std);
-  positive("scan_voxel_mm", scan_voxel_mm);
-  positive("scan_floor_distance_mm", scan_floor_distance_mm);
-  positive("scan_cluster_mm", scan_cluster_mm);
-  if (!(scan_smooth_mm >= 0) || !std::isfinite(scan_smooth_mm)) {
-    throw std::invalid_argument("scan_smooth_mm = " + number(scan_smooth_mm) +
-                                ": must be 0 (no smoothing) or positive");
-  }
-  if (scan_surface != "greedy" && scan_surface != "poisson") {
-    throw std::invalid_argument("scan_surface = '" + scan_surface + "': must be greedy or poisson");
-  }
-  positive("scan_max_edge_mm", scan_max_edge_mm);
+  options::check_fields(*this);
   if (scan_max_edge_mm <= scan_voxel_mm) {
-    throw std::invalid_argument("scan_max_edge_mm = " + number(scan_max_edge_mm) +
-                                ": must be larger than scan_voxel_mm = " + number(scan_voxel_mm) +
-                                " (the point spacing)");
-  }
-  if (scan_poisson_depth < 4 || scan_poisson_depth > 12) {
-    throw std::invalid_argument("scan_poisson_depth = " + std::to_string(scan_poisson_depth) +
-                                ": must be 4..12");
+    std::ostringstream message;
+    message << "scan_max_edge_mm = " << scan_max_edge_mm << ": must be larger than scan_voxel_mm = "
+            << scan_voxel_mm << " (the point spacing)";
+    throw std::invalid_argument(message.str());
   }
 }
 
@@ -431,11 +395,11 @@ ImportedMesh import_mesh(const std::string& path, const ImportOptions& options) 
       mesh = reconstruct_scan(path, nullptr, options, result);
     } else {
       const bool native_format = result.format == "stl" || result.format == "ply";
-      if (options.reader == "native" && !native_format) {
+      if (options.reader == Reader::native && !native_format) {
         throw std::invalid_argument("reader = 'native': reads STL and PLY only, not ." +
                                     result.format);
       }
-      const bool native = native_format && options.reader != "assimp";
+      const bool native = native_format && options.reader != Reader::assimp;
       // STL or PLY through assimp (to compare readers) only once our reader accepts the file:
       // assimp 5.2's PLY loader crashes on some malformed files (fuzz_import), ours refuses them.
       if (native_format && !native) {

@@ -185,26 +185,12 @@ class PoseChecks {
 }  // namespace
 
 void SafetyOptions::validate() const {
-  auto non_negative = [](const char* field, double v) {
-    if (!std::isfinite(v) || v < 0) {
-      throw std::invalid_argument(std::string(field) + " = " + number(v) +
-                                  ": must be zero or positive");
-    }
-  };
+  options::check_fields(*this);
   auto positive = [](const char* field, double v) {
     if (!std::isfinite(v) || !(v > 0)) {
       throw std::invalid_argument(std::string(field) + " = " + number(v) + ": must be positive");
     }
   };
-  non_negative("joint_margin_deg", joint_margin_deg);
-  if (!(std::isfinite(max_step_deg) && max_step_deg > 0 && max_step_deg <= 180)) {
-    throw std::invalid_argument("max_step_deg = " + number(max_step_deg) +
-                                ": must be positive and at most 180");
-  }
-  if (!(std::isfinite(wrist_margin_deg) && wrist_margin_deg >= 0 && wrist_margin_deg < 90)) {
-    throw std::invalid_argument("wrist_margin_deg = " + number(wrist_margin_deg) +
-                                ": must be 0 or more and below 90");
-  }
   if (workspace_base_mm) {
     const Eigen::Vector3d lo = workspace_base_mm->min(), hi = workspace_base_mm->max();
     if (!lo.allFinite() || !hi.allFinite() || !(lo.array() < hi.array()).all()) {
@@ -214,9 +200,6 @@ void SafetyOptions::validate() const {
                                   "]]: must be finite with min below max on every axis");
     }
   }
-  non_negative("body_radius_mm", body_radius_mm);
-  non_negative("body_length_mm", body_length_mm);
-  non_negative("nozzle_length_mm", nozzle_length_mm);
   if (body_radius_mm > 0 && !(body_length_mm > 0)) {
     throw std::invalid_argument("body_length_mm = " + number(body_length_mm) +
                                 ": must be positive when body_radius_mm is set");

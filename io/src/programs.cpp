@@ -82,6 +82,7 @@ std::string number(double value) {
 // ---- options ----------------------------------------------------------------------------------
 
 void ExportOptions::validate() const {
+  options::check_fields(*this);
   for (std::size_t i = 0; i < formats.size(); ++i) {
     if (!is_known_format(formats[i])) {
       throw std::invalid_argument("formats[" + std::to_string(i) + "] = '" + formats[i] +
@@ -94,25 +95,12 @@ void ExportOptions::validate() const {
       }
     }
   }
-  if (glue_output < 0) {
-    throw std::invalid_argument("glue_output = " + std::to_string(glue_output) +
-                                ": must not be negative");
-  }
   for (const std::string& format : formats) {
     const detail::OutputRange range = detail::output_range(format);
     if (glue_output < range.lowest || glue_output > range.highest) {
       throw std::invalid_argument("glue_output = " + std::to_string(glue_output) + ": " + format +
                                   " accepts outputs " + std::to_string(range.lowest) + " to " +
                                   std::to_string(range.highest));
-    }
-  }
-  const std::pair<const char*, double> non_negative[] = {
-      {"gun_on_lead_ms", gun_on_lead_ms}, {"gun_off_lead_ms", gun_off_lead_ms},
-      {"blend_mm", blend_mm}};
-  for (const auto& [key, value] : non_negative) {
-    if (!std::isfinite(value) || value < 0) {
-      throw std::invalid_argument(std::string(key) + " = " + number(value) +
-                                  ": must be zero or positive");
     }
   }
   if (!name.empty()) {

@@ -344,24 +344,7 @@ std::vector<Joints> smoothed_route(const Robot& robot, const std::vector<Eigen::
 
 }  // namespace
 
-void IkOptions::validate() const {
-  if (!(std::isfinite(max_step_deg) && max_step_deg > 0 && max_step_deg <= 180)) {
-    throw std::invalid_argument("max_step_deg = " + number(max_step_deg) +
-                                ": must be positive and at most 180");
-  }
-  if (spin_samples < 1 || spin_samples > 3600) {
-    throw std::invalid_argument("spin_samples = " + std::to_string(spin_samples) +
-                                ": must be from 1 to 3600");
-  }
-  if (!(std::isfinite(wrist_margin_deg) && wrist_margin_deg >= 0 && wrist_margin_deg < 90)) {
-    throw std::invalid_argument("wrist_margin_deg = " + number(wrist_margin_deg) +
-                                ": must be 0 or positive and below 90");
-  }
-  if (!(std::isfinite(clearance_weight) && clearance_weight >= 0)) {
-    throw std::invalid_argument("clearance_weight = " + number(clearance_weight) +
-                                ": must be 0 or positive");
-  }
-}
+void IkOptions::validate() const { options::check_fields(*this); }
 
 namespace detail {
 

@@ -168,15 +168,7 @@ class Search {
 
 }  // namespace
 
-void PlacementOptions::validate() const {
-  if (!std::isfinite(table_z_mm)) {
-    throw std::invalid_argument("table_z_mm = " + number(table_z_mm) + ": must be finite");
-  }
-  if (!(std::isfinite(azimuth_range_deg) && azimuth_range_deg >= 0 && azimuth_range_deg <= 180)) {
-    throw std::invalid_argument("azimuth_range_deg = " + number(azimuth_range_deg) +
-                                ": must be from 0 to 180");
-  }
-}
+void PlacementOptions::validate() const { options::check_fields(*this); }
 
 Placement place_part(const std::vector<Eigen::Isometry3d>& T_part_tcp, double part_bottom_z_mm,
                      const Robot& robot, const Cell& cell, const IkOptions& ik_options,

@@ -60,47 +60,20 @@ Tcp tcp(const Robot& robot, const Cell& cell, const Joints& q) {
 }  // namespace
 
 void SimulateOptions::validate() const {
-  auto fail = [](const std::string& message) { throw std::invalid_argument(message); };
-  if (plant != "double_integrator" && plant != "rigid_body") {
-    fail("plant = '" + plant + "': must be double_integrator or rigid_body");
-  }
-  if (!(std::isfinite(step_s) && step_s > 0 && step_s <= 0.001)) {
-    fail("step_s = " + number(step_s) +
-         ": must be in (0, 0.001] s (the filter poles near -500 +- 866j /s need 1 ms or less)");
-  }
-  if (!(std::isfinite(filter_n) && filter_n > 0)) {
-    fail("filter_n = " + number(filter_n) + ": must be positive (1/tau_f, 1/s)");
-  }
-  // (Keys built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.)
-  auto key = [](const char* name, int j) {
-    std::string k(name);
-    k += '[';
-    k += std::to_string(j);
-    k += ']';
-    return k;
-  };
+  options::check_fields(*this);
+  if (plant != Plant::double_integrator) return;
+  // Routh-Hurwitz for tau s^4 + s^3 + Kd s^2 + Kp s + Ki (the double integrator's loop).
+  const double tau = 1 / filter_n;
   for (int j = 0; j < 6; ++j) {
-    const std::string kp_j = key("kp", j), ki_j = key("ki", j), kd_j = key("kd", j);
-    if (!(std::isfinite(kp[j]) && kp[j] > 0))
-      fail(kp_j + " = " + number(kp[j]) + ": must be positive");
-    if (!(std::isfinite(ki[j]) && ki[j] >= 0))
-      fail(ki_j + " = " + number(ki[j]) + ": must be 0 or positive");
-    if (!(std::isfinite(kd[j]) && kd[j] > 0))
-      fail(kd_j + " = " + number(kd[j]) + ": must be positive");
-    // Routh-Hurwitz for tau s^4 + s^3 + Kd s^2 + Kp s + Ki (the double integrator's loop).
-    const double tau = 1 / filter_n;
     const double b1 = kd[j] - tau * kp[j];
-    if (plant == "double_integrator" && !(b1 > 0 && kp[j] * b1 > ki[j])) {
-      fail(kp_j + " = " + number(kp[j]) + ", " + ki_j + " = " + number(ki[j]) + ", " + kd_j +
-           " = " + number(kd[j]) + " with filter_n = " + number(filter_n) +
-           ": the closed loop on the double integrator is unstable (Routh-Hurwitz)");
+    if (!(b1 > 0 && kp[j] * b1 > ki[j])) {
+      const std::string at = "[" + std::to_string(j) + "] = ";
+      throw std::invalid_argument("kp" + at + number(kp[j]) + ", ki" + at + number(ki[j]) +
+                                  ", kd" + at + number(kd[j]) + " with filter_n = " +
+                                  number(filter_n) +
+                                  ": the closed loop on the double integrator is unstable "
+                                  "(Routh-Hurwitz)");
     }
-  }
-  if (!(std::isfinite(settle_fraction) && settle_fraction > 0 && settle_fraction < 1)) {
-    fail("settle_fraction = " + number(settle_fraction) + ": must be in (0, 1)");
-  }
-  if (!(std::isfinite(record_period_s) && record_period_s > 0)) {
-    fail("record_period_s = " + number(record_period_s) + ": must be positive");
   }
 }
 
@@ -150,7 +123,7 @@ TrackingResult run_simulation(const Trajectory& trajectory, const Robot& robot, 
   if (!(t_end > t_begin)) throw std::runtime_error("the trajectory has no motion after its start");
 
   // ---- the plant ----
-  const bool rigid = options.plant == "rigid_body";
+  const bool rigid = options.plant == Plant::rigid_body;
   std::unique_ptr<detail::RigidBodyModel> body;
   if (rigid) body = std::make_unique<detail::RigidBodyModel>(robot);
   const double tau_f = 1 / options.filter_n;
@@ -223,7 +196,7 @@ TrackingResult run_simulation(const Trajectory& trajectory, const Robot& robot, 
   }
 
   TrackingResult result;
-  result.plant = options.plant;
+  result.plant = std::string(to_string(options.plant));
   result.feedforward = options.feedforward;
   result.paper_start = options.paper_start;
   result.step_s = h_sub;

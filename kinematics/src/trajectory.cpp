@@ -272,30 +272,10 @@ const char* to_string(Segment segment) noexcept {
 }
 
 void TrajectoryOptions::validate() const {
-  auto fail = [](const std::string& message) { throw std::invalid_argument(message); };
-  if (!std::isfinite(speed_mm_s) || speed_mm_s < 0) {
-    fail("speed_mm_s = " + number(speed_mm_s) + ": must be positive (or 0 to use sample_time_s)");
-  }
-  if (!std::isfinite(sample_time_s) || sample_time_s < 0) {
-    fail("sample_time_s = " + number(sample_time_s) +
-         ": must be positive (or 0 to use speed_mm_s)");
-  }
+  options::check_fields(*this);
   if ((speed_mm_s > 0) == (sample_time_s > 0)) {
-    fail("speed_mm_s = " + number(speed_mm_s) + " and sample_time_s = " + number(sample_time_s) +
-         ": set exactly one of them, the other to 0");
-  }
-  if (!std::isfinite(approach_mm) || approach_mm < 0) {
-    fail("approach_mm = " + number(approach_mm) + ": must be 0 or positive");
-  }
-  if (!std::isfinite(approach_speed_mm_s) || approach_speed_mm_s <= 0) {
-    fail("approach_speed_mm_s = " + number(approach_speed_mm_s) + ": must be positive");
-  }
-  if (!std::isfinite(overlap_mm) || overlap_mm < 0) {
-    fail("overlap_mm = " + number(overlap_mm) + ": must be 0 or positive");
-  }
-  if (!std::isfinite(ramp_accel_mm_s2) || ramp_accel_mm_s2 <= 0) {
-    fail("ramp_accel_mm_s2 = " + number(ramp_accel_mm_s2) +
-         ": must be positive (the run-up from rest needs a finite length)");
+    throw std::invalid_argument("speed_mm_s = " + number(speed_mm_s) + " and sample_time_s = " +
+                                number(sample_time_s) + ": set exactly one of them, the other to 0");
   }
 }
 

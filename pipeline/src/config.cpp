@@ -3,6 +3,8 @@
 // and the unknown-key check alike.
 #include "solepath/pipeline/config.hpp"
 
+#include "stages/names.hpp"
+
 #include "solepath/io/error.hpp"
 #include "solepath/io/message_text.hpp"
 #include "solepath/kinematics/rotation.hpp"
@@ -10,13 +12,17 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <utility>
 
 namespace solepath::pipeline {
 
@@ -27,22 +33,24 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // YAML -> JSON, keeping scalar types: plain scalars that read as integers, numbers or booleans
 // become those; quoted scalars stay strings.
-Json yaml_to_json(const YAML::Node& node, const std::string& where) {
+/// `key` is the dotted key of the node (empty at the root), for the message about a number
+/// too large for a double.
+Json yaml_to_json(const YAML::Node& node, const std::string& where, const std::string& key = {}) {
   switch (node.Type()) {
     case YAML::NodeType::Null:
     case YAML::NodeType::Undefined:
       return nullptr;
     case YAML::NodeType::Sequence: {
       Json array = Json::array();
-      for (const auto& item : node) array.push_back(yaml_to_json(item, where));
+      for (const auto& item : node) array.push_back(yaml_to_json(item, where, key));
       return array;
     }
     case YAML::NodeType::Map: {
       Json object = Json::object();
       for (const auto& item : node) {
-        const std::string key = item.first.as<std::string>();
-        if (object.contains(key)) throw ConfigError(where + ": key '" + key + "' appears twice");
-        object[key] = yaml_to_json(item.second, where);
+        const std::string name = item.first.as<std::string>();
+        if (object.contains(name)) throw ConfigError(where + ": key '" + name + "' appears twice");
+        object[name] = yaml_to_json(item.second, where, key.empty() ? name : key + "." + name);
       }
       return object;
     }
@@ -58,11 +66,16 @@ Json yaml_to_json(const YAML::Node& node, const std::string& where) {
         if (used == text.size()) return integer;
       } catch (const std::exception&) {
       }
-      try {
-        std::size_t used = 0;
-        const double number = std::stod(text, &used);
-        if (used == text.size()) return number;
-      } catch (const std::exception&) {
+      char* end = nullptr;
+      errno = 0;
+      const double number = std::strtod(text.c_str(), &end);
+      if (!text.empty() && end == text.c_str() + text.size() && !std::isspace(static_cast<unsigned char>(text[0]))) {
+        if (errno == ERANGE && std::isinf(number)) {
+          const std::string named = key.empty() ? std::string() : " key '" + key + "'";
+          throw ConfigError(where + ":" + named + " " + io::one_line(text) +
+                            " is a number out of range (beyond +-1.8e308)");
+        }
+        if (std::isfinite(number)) return number;
       }
       return text;
     }
@@ -92,201 +105,141 @@ std::string type_name(const Json& value) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Binding. A Binder visits every option once; the Reader fills the structs from JSON, the Writer
-// writes them out.
-class Binder {
- public:
-  virtual ~Binder() = default;
-  virtual void section(const std::string& name, const std::function<void()>& body) = 0;
-  virtual void field(const std::string& key, double& value) = 0;
-  virtual void field(const std::string& key, int& value) = 0;
-  virtual void field(const std::string& key, bool& value) = 0;
-  virtual void field(const std::string& key, std::string& value) = 0;
-  virtual void field(const std::string& key, std::vector<std::string>& value) = 0;
-  virtual void field(const std::string& key, std::vector<double>& value) = 0;
-  virtual void field(const std::string& key, kinematics::Joints& value) = 0;
-  /// A key that takes a string mode or a pose list, like cell.part_pose (auto | [x,y,z,A,B,C]).
-  virtual void mode_or_list(const std::string& key, std::string& mode, std::vector<double>& list) = 0;
-};
+// The job's sections, in job-file order. Each struct's own fields come from its visit_fields
+// table beside it; the visitors below read them from JSON, write them back, fill the derived
+// ones and list them for help.
 
-/// The one list of every key of the job file.
-void bind_job(Binder& b, JobConfig& c) {
-  b.section("import", [&] {
-    b.field("units", c.import.units);
-    b.field("reader", c.import.reader);
-    b.field("scan_outlier_k", c.import.scan_outlier_k);
-    b.field("scan_outlier_std", c.import.scan_outlier_std);
-    b.field("scan_voxel_mm", c.import.scan_voxel_mm);
-    b.field("scan_remove_floor", c.import.scan_remove_floor);
-    b.field("scan_floor_distance_mm", c.import.scan_floor_distance_mm);
-    b.field("scan_cluster_mm", c.import.scan_cluster_mm);
-    b.field("scan_smooth_mm", c.import.scan_smooth_mm);
-    b.field("scan_surface", c.import.scan_surface);
-    b.field("scan_max_edge_mm", c.import.scan_max_edge_mm);
-    b.field("scan_poisson_depth", c.import.scan_poisson_depth);
-  });
-  b.section("orient", [&] {
-    b.field("up", c.orient.up);
-    b.field("toe", c.orient.toe);
-  });
-  b.section("extract_rim", [&] {
-    b.field("method", c.extract_rim.method);
-    b.field("inset_mm", c.extract_rim.inset_mm);
-    b.field("outline_depth_mm", c.extract_rim.outline_depth_mm);
-    b.field("section_step_mm", c.extract_rim.section_step_mm);
-    b.field("section_depth_mm", c.extract_rim.section_depth_mm);
-    b.field("outline_tolerance_mm", c.extract_rim.outline_tolerance_mm);
-    b.field("drape_spacing_mm", c.extract_rim.drape_spacing_mm);
-    b.field("normal_radius_mm", c.extract_rim.normal_radius_mm);
-  });
-  b.section("resample", [&] {
-    b.field("spacing_mm", c.resample.spacing_mm);
-    b.field("points", c.resample.points);
-    b.field("start", c.resample.start);
-  });
-  b.section("frames", [&] {
-    b.field("method", c.frames.method);
-    b.field("spin", c.frames.spin);
-    b.field("lead_deg", c.frames.lead_deg);
-    b.field("tilt_deg", c.frames.tilt_deg);
-    b.field("smooth_mm", c.frames.smooth_mm);
-    b.field("clear_body_mm", c.frames.clear_body_mm);
-  });
-  b.section("ik", [&] {
-    b.field("max_step_deg", c.ik.max_step_deg);
-    b.field("closed", c.ik.closed);
-    b.field("spin_samples", c.ik.spin_samples);
-    b.field("wrist_margin_deg", c.ik.wrist_margin_deg);
-    b.field("clearance_weight", c.ik.clearance_weight);
-    b.field("smooth_spin", c.ik.smooth_spin);
-  });
-  b.section("trajectory", [&] {
-    b.field("speed_mm_s", c.trajectory.speed_mm_s);
-    b.field("sample_time_s", c.trajectory.sample_time_s);
-    b.field("approach_mm", c.trajectory.approach_mm);
-    b.field("approach_speed_mm_s", c.trajectory.approach_speed_mm_s);
-    b.field("overlap_mm", c.trajectory.overlap_mm);
-    b.field("ramp_accel_mm_s2", c.trajectory.ramp_accel_mm_s2);
-  });
-  b.section("simulate", [&] {
-    b.field("plant", c.simulate.plant);
-    b.field("step_s", c.simulate.step_s);
-    b.field("kp", c.simulate.kp);
-    b.field("ki", c.simulate.ki);
-    b.field("kd", c.simulate.kd);
-    b.field("filter_n", c.simulate.filter_n);
-    b.field("feedforward", c.simulate.feedforward);
-    b.field("paper_start", c.simulate.paper_start);
-    b.field("settle_fraction", c.simulate.settle_fraction);
-    b.field("record_period_s", c.simulate.record_period_s);
-  });
-  b.section("export", [&] {
-    b.field("formats", c.export_options.formats);
-    b.field("name", c.export_options.name);
-    b.field("glue_output", c.export_options.glue_output);
-    b.field("gun_on_lead_ms", c.export_options.gun_on_lead_ms);
-    b.field("gun_off_lead_ms", c.export_options.gun_off_lead_ms);
-    b.field("blend_mm", c.export_options.blend_mm);
-    b.field("force", c.export_options.force);
-    b.field("joint_margin_deg", c.safety.joint_margin_deg);
-    b.field("wrist_margin_deg", c.safety.wrist_margin_deg);
-  });
-  b.field("robot", c.robot);
-  b.section("cell", [&] {
-    b.mode_or_list("part_pose", c.cell.part_pose_mode, c.cell.part_pose);
-    b.field("table_z_mm", c.cell.placement.table_z_mm);
-    b.field("azimuth_range_deg", c.cell.placement.azimuth_range_deg);
-    b.field("workspace_mm", c.cell.workspace_mm);
-  });
-  b.section("tool", [&] {
-    b.field("tcp", c.tool.tcp);
-    b.field("standoff_mm", c.tool.standoff_mm);
-    b.field("body_radius_mm", c.tool.body_radius_mm);
-    b.field("body_length_mm", c.tool.body_length_mm);
-    b.field("nozzle_length_mm", c.tool.nozzle_length_mm);
-  });
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, JobConfig>
+void visit_sections(Self& c, Visitor& v) {
+  v.section(names::kImport, c.import);
+  v.section(names::kOrient, c.orient);
+  v.section(names::kExtractRim, c.extract_rim);
+  v.section(names::kResample, c.resample);
+  v.section(names::kFrames, c.frames);
+  v.section(names::kIk, c.ik);
+  v.section(names::kTrajectory, c.trajectory);
+  v.section(names::kSimulate, c.simulate);
+  v.section(names::kExport, c.export_options);
+  v.text({"robot", "", "robot preset name (solepath robots) or path to a robot YAML file (--robot overrides)"}, c.robot);
+  v.section("cell", c.cell);
+  v.section("tool", c.tool);
+  v.derived_section(c.safety);  // export's safety gate: every option from another section
 }
 
-class Reader final : public Binder {
+/// Fills the structs from the job's JSON tree (`derived_only`: only the derived fields, each from
+/// its source key in the tree, which is then the effective config).
+class Reader {
  public:
-  Reader(const Json& root, std::string origin) : origin_(std::move(origin)) { stack_.push_back(&root); }
+  Reader(const Json& root, std::string origin, bool derived_only = false)
+      : root_(root), origin_(std::move(origin)), derived_only_(derived_only) {
+    stack_.push_back(&root);
+  }
 
-  void section(const std::string& name, const std::function<void()>& body) override {
-    const Json* value = find(name);
+  template <typename Options>
+  void section(std::string_view name, Options& options) {
+    const Json* value = derived_only_ ? &root_ : find_own(name);
     if (!value || value->is_null()) return;  // an empty section keeps the defaults
     if (!value->is_object()) fail(name, "must be a mapping, not " + type_name(*value));
-    prefix_.push_back(name);
+    prefix_.emplace_back(name);
     stack_.push_back(value);
-    body();
+    visit_fields(options, *this);
     stack_.pop_back();
     prefix_.pop_back();
   }
+  template <typename Options>
+  void derived_section(Options& options) {
+    if (derived_only_) visit_fields(options, *this);
+  }
 
-  void field(const std::string& key, double& value) override {
-    if (const Json* v = find(key)) {
-      if (!v->is_number()) fail(key, "must be a number, not " + type_name(*v));
+  void number(const options::Info& info, double& value, options::Range) {
+    if (const Json* v = find(info)) {
+      if (!v->is_number()) fail(info.key, "must be a number, not " + type_name(*v));
       value = v->get<double>();
     }
   }
-  void field(const std::string& key, int& value) override {
-    if (const Json* v = find(key)) {
-      if (!v->is_number_integer()) fail(key, "must be an integer, not " + type_name(*v));
+  void integer(const options::Info& info, int& value, options::Range) {
+    if (const Json* v = find(info)) {
+      if (!v->is_number_integer()) fail(info.key, "must be an integer, not " + type_name(*v));
       const long long n = v->get<long long>();
-      if (n < -2147483647 || n > 2147483647) fail(key, "is out of range");
+      if (n < -2147483647 || n > 2147483647) fail(info.key, "is out of range");
       value = static_cast<int>(n);
     }
   }
-  void field(const std::string& key, bool& value) override {
-    if (const Json* v = find(key)) {
-      if (!v->is_boolean()) fail(key, "must be true or false, not " + type_name(*v));
+  void flag(const options::Info& info, bool& value) {
+    if (const Json* v = find(info)) {
+      if (!v->is_boolean()) fail(info.key, "must be true or false, not " + type_name(*v));
       value = v->get<bool>();
     }
   }
-  void field(const std::string& key, std::string& value) override {
-    if (const Json* v = find(key)) {
-      if (!v->is_string()) fail(key, "must be a string, not " + type_name(*v));
-      value = utf8_text(key, *v);
+  void text(const options::Info& info, std::string& value) {
+    if (const Json* v = find(info)) {
+      if (!v->is_string()) fail(info.key, "must be a string, not " + type_name(*v));
+      value = utf8_text(info.key, *v);
     }
   }
-  void field(const std::string& key, std::vector<std::string>& value) override {
-    if (const Json* v = find(key)) {
+  template <typename E, std::size_t N>
+  void choice(const options::Info& info, E& value, const options::Choices<E, N>& choices) {
+    if (const Json* v = find(info)) {
+      if (!v->is_string()) fail(info.key, "must be a string, not " + type_name(*v));
+      const std::string word = utf8_text(info.key, *v);
+      for (const auto& c : choices) {
+        if (c.name == word) {
+          value = c.value;
+          return;
+        }
+      }
+      fail(info.key, "= '" + io::one_line(word) + "': must be " + options::list_names(choices));
+    }
+  }
+  void texts(const options::Info& info, std::vector<std::string>& value) {
+    if (const Json* v = find(info)) {
       if (v->is_string()) {  // a single name is a list of one
-        value = {utf8_text(key, *v)};
+        value = {utf8_text(info.key, *v)};
         return;
       }
-      if (!v->is_array()) fail(key, "must be a list of strings, not " + type_name(*v));
+      if (!v->is_array()) fail(info.key, "must be a list of strings, not " + type_name(*v));
       value.clear();
       for (const auto& item : *v) {
-        if (!item.is_string()) fail(key, "must be a list of strings");
-        value.push_back(utf8_text(key, item));
+        if (!item.is_string()) fail(info.key, "must be a list of strings");
+        value.push_back(utf8_text(info.key, item));
       }
     }
   }
-  void field(const std::string& key, std::vector<double>& value) override {
-    if (const Json* v = find(key)) value = numbers(key, *v, value.size());
-  }
-  void field(const std::string& key, kinematics::Joints& value) override {
-    if (const Json* v = find(key)) {
-      const auto list = numbers(key, *v, 6);
+  template <typename List>
+  void numbers(const options::Info& info, List& value, options::ListShape shape, options::Range) {
+    const Json* v = find(info);
+    if (!v) return;
+    if (v->is_string() && !shape.empty_word.empty()) {
+      if (v->get_ref<const std::string&>() != shape.empty_word) {
+        fail(info.key, "must be " + std::string(shape.empty_word) + " or a list of " +
+                           std::to_string(shape.count) + " numbers");
+      }
+      value = List{};
+      return;
+    }
+    if (!v->is_array()) fail(info.key, "must be a list of numbers, not " + type_name(*v));
+    std::vector<double> list;
+    for (const auto& item : *v) {
+      if (!item.is_number()) fail(info.key, "must be a list of numbers");
+      list.push_back(item.get<double>());
+    }
+    const bool empty_ok = shape.may_be_empty && list.empty();
+    if (!empty_ok && shape.count > 0 && list.size() != shape.count) {
+      fail(info.key, "must be a list of " + std::to_string(shape.count) + " numbers, not " +
+                         std::to_string(list.size()));
+    }
+    if constexpr (requires { value.assign(list.begin(), list.end()); }) {
+      value.assign(list.begin(), list.end());
+    } else {
       std::copy(list.begin(), list.end(), value.begin());
-    }
-  }
-  void mode_or_list(const std::string& key, std::string& mode, std::vector<double>& list) override {
-    if (const Json* v = find(key)) {
-      if (v->is_string()) {
-        mode = utf8_text(key, *v);
-        list.clear();
-      } else {
-        list = numbers(key, *v, 6);
-        mode = "fixed";
-      }
     }
   }
 
   /// Keys present in the input that no field claimed, with their full dotted names.
-  void check_unknown(const Json& root) const {
+  void check_unknown() const {
     std::vector<std::string> unknown;
-    collect_unknown(root, "", unknown);
+    collect_unknown(root_, "", unknown);
     if (!unknown.empty()) {
       throw ConfigError(origin_ + ": unknown key '" + unknown.front() + "'");
     }
@@ -295,48 +248,54 @@ class Reader final : public Binder {
   bool was_set(const std::string& dotted) const { return seen_.count(dotted) > 0; }
 
  private:
+  const Json& root_;
   std::string origin_;
+  bool derived_only_;
   std::vector<const Json*> stack_;
   std::vector<std::string> prefix_;
   std::set<std::string> seen_;
 
-  std::string dotted(const std::string& key) const {
+  std::string dotted(std::string_view key) const {
     std::string name;
     for (const auto& p : prefix_) name += p + ".";
-    return name + key;
+    return name + std::string(key);
   }
 
-  const Json* find(const std::string& key) {
+  /// A field's value: its own key in the section being read, or a derived field's source key in
+  /// the whole tree; null when absent or not this pass's.
+  const Json* find(const options::Info& info) {
+    if (info.source.empty()) return derived_only_ ? nullptr : find_own(info.key);
+    if (!derived_only_) return nullptr;
+    const Json* node = &root_;
+    std::string_view rest = info.source;
+    while (node) {
+      const auto dot = rest.find('.');
+      const auto it = node->find(std::string(rest.substr(0, dot)));
+      node = it == node->end() ? nullptr : &*it;
+      if (dot == std::string_view::npos) break;
+      rest.remove_prefix(dot + 1);
+    }
+    if (!node) throw std::logic_error("derived field " + std::string(info.key) + ": no option " + std::string(info.source));
+    return node;
+  }
+
+  const Json* find_own(std::string_view key) {
     const Json& object = *stack_.back();
-    auto it = object.find(key);
+    auto it = object.find(std::string(key));
     if (it == object.end()) return nullptr;
     seen_.insert(dotted(key));
     return &*it;
   }
 
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
+  [[noreturn]] void fail(std::string_view key, const std::string& problem) const {
     throw ConfigError(origin_ + ": key '" + dotted(key) + "' " + problem);
   }
 
   /// A string value; YAML lets other bytes through, and the effective config (JSON) is UTF-8 only.
-  std::string utf8_text(const std::string& key, const Json& v) const {
+  std::string utf8_text(std::string_view key, const Json& v) const {
     const std::string& text = v.get_ref<const std::string&>();
     if (!io::is_utf8(text)) fail(key, "is not valid UTF-8 text");
     return text;
-  }
-
-  std::vector<double> numbers(const std::string& key, const Json& v, std::size_t expected) const {
-    if (!v.is_array()) fail(key, "must be a list of numbers, not " + type_name(v));
-    std::vector<double> list;
-    for (const auto& item : v) {
-      if (!item.is_number()) fail(key, "must be a list of numbers");
-      list.push_back(item.get<double>());
-    }
-    if (expected > 0 && list.size() != expected) {
-      fail(key, "must be a list of " + std::to_string(expected) + " numbers, not " +
-                    std::to_string(list.size()));
-    }
-    return list;
   }
 
   void collect_unknown(const Json& object, const std::string& path,
@@ -352,35 +311,159 @@ class Reader final : public Binder {
   }
 };
 
-class Writer final : public Binder {
+/// Writes every option (derived ones aside) into a JSON tree nested like the job file.
+class Writer {
  public:
   Json root = Json::object();
 
   Writer() { stack_.push_back(&root); }
 
-  void section(const std::string& name, const std::function<void()>& body) override {
-    Json& child = (*stack_.back())[name] = Json::object();
+  template <typename Options>
+  void section(std::string_view name, const Options& options) {
+    Json& child = (*stack_.back())[std::string(name)] = Json::object();
     stack_.push_back(&child);
-    body();
+    visit_fields(options, *this);
     stack_.pop_back();
   }
-  void field(const std::string& key, double& value) override { put(key, value); }
-  void field(const std::string& key, int& value) override { put(key, value); }
-  void field(const std::string& key, bool& value) override { put(key, value); }
-  void field(const std::string& key, std::string& value) override { put(key, value); }
-  void field(const std::string& key, std::vector<std::string>& value) override { put(key, value); }
-  void field(const std::string& key, std::vector<double>& value) override { put(key, value); }
-  void field(const std::string& key, kinematics::Joints& value) override { put(key, value); }
-  void mode_or_list(const std::string& key, std::string& mode, std::vector<double>& list) override {
-    if (list.empty()) put(key, mode);
-    else put(key, list);
+  template <typename Options>
+  void derived_section(const Options&) {}
+
+  void number(const options::Info& info, const double& value, options::Range) { put(info, value); }
+  void integer(const options::Info& info, const int& value, options::Range) { put(info, value); }
+  void flag(const options::Info& info, const bool& value) { put(info, value); }
+  void text(const options::Info& info, const std::string& value) { put(info, value); }
+  void texts(const options::Info& info, const std::vector<std::string>& value) { put(info, value); }
+  template <typename E, std::size_t N>
+  void choice(const options::Info& info, const E& value, const options::Choices<E, N>& choices) {
+    put(info, std::string(options::name_of(choices, value)));
+  }
+  template <typename List>
+  void numbers(const options::Info& info, const List& value, options::ListShape shape,
+               options::Range) {
+    if (value.size() == 0 && !shape.empty_word.empty()) {
+      put(info, std::string(shape.empty_word));
+    } else {
+      put(info, std::vector<double>(value.begin(), value.end()));
+    }
   }
 
  private:
   std::vector<Json*> stack_;
   template <typename T>
-  void put(const std::string& key, const T& value) {
-    (*stack_.back())[key] = value;
+  void put(const options::Info& info, const T& value) {
+    if (info.source.empty()) (*stack_.back())[std::string(info.key)] = value;
+  }
+};
+
+/// Lists every option with its default (the value in the struct visited), unit, values and help.
+class Lister {
+ public:
+  std::vector<OptionRow> rows;
+
+  template <typename Options>
+  void section(std::string_view name, const Options& options) {
+    section_ = std::string(name) + ".";
+    visit_fields(options, *this);
+    section_.clear();
+  }
+  template <typename Options>
+  void derived_section(const Options&) {}
+
+  void number(const options::Info& info, const double& value, options::Range range) {
+    add(info, Json(value), range.describe());
+  }
+  void integer(const options::Info& info, const int& value, options::Range range) {
+    add(info, Json(value), "integer, " + range.describe());
+  }
+  void flag(const options::Info& info, const bool& value) { add(info, Json(value), "true or false"); }
+  void text(const options::Info& info, const std::string& value) { add(info, Json(value), "text"); }
+  void texts(const options::Info& info, const std::vector<std::string>& value) {
+    add(info, Json(value), "list of names");
+  }
+  template <typename E, std::size_t N>
+  void choice(const options::Info& info, const E& value, const options::Choices<E, N>& choices) {
+    add(info, Json(std::string(options::name_of(choices, value))), options::list_names(choices));
+  }
+  template <typename List>
+  void numbers(const options::Info& info, const List& value, options::ListShape shape,
+               options::Range range) {
+    std::string values = shape.count > 0 ? std::to_string(shape.count) + " numbers" : "numbers";
+    if (!shape.empty_word.empty()) values = std::string(shape.empty_word) + ", or " + values;
+    else if (shape.may_be_empty) values = "empty, or " + values;
+    if (std::isfinite(range.min) || std::isfinite(range.max)) values += ", each " + range.describe();
+    const Json shown = value.size() == 0 && !shape.empty_word.empty()
+                           ? Json(std::string(shape.empty_word))
+                           : Json(std::vector<double>(value.begin(), value.end()));
+    add(info, shown, values);
+  }
+
+ private:
+  std::string section_;
+  void add(const options::Info& info, const Json& value, std::string values) {
+    if (!info.source.empty()) return;
+    rows.push_back({section_ + std::string(info.key), std::string(info.unit), value.dump(),
+                    std::move(values), std::string(info.help)});
+  }
+};
+
+/// The source keys of one section's derived fields.
+class SourceCollector {
+ public:
+  explicit SourceCollector(std::string section) : section_(std::move(section)) {}
+  std::vector<std::string> sources;
+
+  template <typename Options>
+  void section(std::string_view name, const Options& options) {
+    if (name == section_) visit_fields(options, *this);
+  }
+  template <typename Options>
+  void derived_section(const Options&) {}
+  template <typename... Rest>
+  void number(const options::Info& info, Rest&&...) { add(info); }
+  template <typename... Rest>
+  void integer(const options::Info& info, Rest&&...) { add(info); }
+  template <typename... Rest>
+  void flag(const options::Info& info, Rest&&...) { add(info); }
+  template <typename... Rest>
+  void text(const options::Info& info, Rest&&...) { add(info); }
+  template <typename... Rest>
+  void texts(const options::Info& info, Rest&&...) { add(info); }
+  template <typename... Rest>
+  void choice(const options::Info& info, Rest&&...) { add(info); }
+  template <typename... Rest>
+  void numbers(const options::Info& info, Rest&&...) { add(info); }
+
+ private:
+  std::string section_;
+  void add(const options::Info& info) {
+    if (!info.source.empty()) sources.emplace_back(info.source);
+  }
+};
+
+/// Runs each struct's validate() in job-file order, naming the section (or, for a derived field,
+/// the option it comes from) in the error.
+class Validator {
+ public:
+  template <typename Options>
+  void section(std::string_view name, const Options& options) {
+    run(std::string(name) + ".", options);
+  }
+  template <typename Options>
+  void derived_section(const Options& options) {
+    run("", options);
+  }
+  void text(const options::Info&, const std::string&) {}
+
+ private:
+  template <typename Options>
+  static void run(const std::string& prefix, const Options& options) {
+    try {
+      options.validate();
+    } catch (const options::FieldError& e) {
+      throw ConfigError(e.qualified() ? std::string(e.what()) : prefix + e.what());
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(prefix + e.what());
+    }
   }
 };
 
@@ -420,54 +503,6 @@ void apply_override(Json& root, const std::string& assignment) {
   }
 }
 
-/// Runs one struct's validate(), naming the section in the error.
-template <typename Options>
-void validate_section(const char* section, const Options& options) {
-  try {
-    options.validate();
-  } catch (const std::invalid_argument& e) {
-    throw ConfigError(std::string(section) + "." + e.what());
-  }
-}
-
-/// The safety options live under three sections; each validate() message names its field, which
-/// maps back to the key the user wrote.
-void gather_safety(JobConfig& config, const std::string& origin) {
-  io::SafetyOptions& safety = config.safety;
-  safety.max_step_deg = config.ik.max_step_deg;
-  safety.body_radius_mm = config.tool.body_radius_mm;
-  safety.body_length_mm = config.tool.body_length_mm;
-  safety.nozzle_length_mm = config.tool.nozzle_length_mm;
-  const std::vector<double>& box = config.cell.workspace_mm;
-  safety.workspace_base_mm.reset();
-  if (!box.empty()) {
-    if (box.size() != 6) {
-      throw ConfigError(origin + ": key 'cell.workspace_mm' must be [xmin, ymin, zmin, xmax, " +
-                        "ymax, zmax], not a list of " + std::to_string(box.size()));
-    }
-    safety.workspace_base_mm = Eigen::AlignedBox3d(Eigen::Vector3d(box[0], box[1], box[2]),
-                                                   Eigen::Vector3d(box[3], box[4], box[5]));
-  }
-  try {
-    safety.validate();
-  } catch (const std::invalid_argument& e) {
-    const std::string message = e.what();
-    const std::pair<const char*, const char*> keys[] = {
-        {"joint_margin_deg", "export."}, {"wrist_margin_deg", "export."},
-        {"max_step_deg", "ik."},         {"body_", "tool."},
-        {"nozzle_", "tool."}};
-    std::string section = "export.";
-    for (const auto& [field, prefix] : keys) {
-      if (message.rfind(field, 0) == 0) section = prefix;
-    }
-    const std::string workspace = "workspace_base_mm";
-    if (message.rfind(workspace, 0) == 0) {
-      throw ConfigError("cell.workspace_mm" + message.substr(workspace.size()));
-    }
-    throw ConfigError(section + message);
-  }
-}
-
 }  // namespace
 
 Eigen::Isometry3d pose_from_xyzabc(const std::vector<double>& pose, const std::string& key) {
@@ -484,34 +519,30 @@ Eigen::Isometry3d pose_from_xyzabc(const std::vector<double>& pose, const std::s
 
 namespace {
 
-JobConfig load_job_unchecked(const std::optional<std::string>& job_file,
-                             const std::vector<std::string>& overrides) {
-  Json root = Json::object();
-  std::string origin = "job";
-  if (job_file) {
-    origin = *job_file;
-    const std::string text = read_text(*job_file);
-    if (std::filesystem::path(*job_file).extension() == ".json") {
-      try {
-        root = Json::parse(text);
-      } catch (const Json::parse_error& e) {
-        throw ConfigError(origin + ": JSON syntax error: " + e.what());
-      }
-    } else {
-      root = parse_yaml_text(text, origin);
-    }
-    if (root.is_null()) root = Json::object();
-    if (!root.is_object()) throw ConfigError(origin + ": the job must be a mapping of sections");
+/// A JSON job file. nlohmann reports a number too large for a double as out_of_range, without
+/// the key; the callback keeps the path of keys so the error can name it.
+Json parse_json_job(const std::string& text, const std::string& origin) {
+  std::vector<std::string> path;
+  auto track = [&path](int, Json::parse_event_t event, Json& parsed) {
+    if (event == Json::parse_event_t::object_start) path.emplace_back();
+    if (event == Json::parse_event_t::object_end && !path.empty()) path.pop_back();
+    if (event == Json::parse_event_t::key && !path.empty()) path.back() = parsed.get<std::string>();
+    return true;
+  };
+  try {
+    return Json::parse(text, track);
+  } catch (const Json::parse_error& e) {
+    throw ConfigError(origin + ": JSON syntax error: " + e.what());
+  } catch (const Json::out_of_range& e) {
+    std::string key;
+    for (const auto& part : path) key += (key.empty() ? "" : ".") + part;
+    throw ConfigError(origin + ": key '" + key + "' is a number out of range (" + e.what() + ")");
   }
-  for (const auto& assignment : overrides) apply_override(root, assignment);
+}
 
-  JobConfig config;
-  Reader reader(root, origin);
-  bind_job(reader, config);
-  reader.check_unknown(root);
-
-  // Pairs of which only one may be set; setting one switches the other's default off. Setting a
-  // key to 0 unsets it, so `--set resample.points=0 --set resample.spacing_mm=2` can switch a job.
+/// Pairs of which only one may be set; setting one switches the other's default off. Setting a
+/// key to 0 unsets it, so `--set resample.points=0 --set resample.spacing_mm=2` can switch a job.
+void resolve_exclusive_pairs(const Reader& reader, const std::string& origin, JobConfig& config) {
   auto exclusive = [&](const char* a, const char* b, auto& value_a, auto& value_b) {
     const bool set_a = reader.was_set(a) && value_a != 0, set_b = reader.was_set(b) && value_b != 0;
     if (set_a && set_b) {
@@ -524,32 +555,45 @@ JobConfig load_job_unchecked(const std::optional<std::string>& job_file,
             config.resample.points);
   exclusive("trajectory.speed_mm_s", "trajectory.sample_time_s", config.trajectory.speed_mm_s,
             config.trajectory.sample_time_s);
-  if (!std::isfinite(config.tool.standoff_mm) || config.tool.standoff_mm < 0) {
-    throw ConfigError(origin + ": key 'tool.standoff_mm' = " + std::to_string(config.tool.standoff_mm) +
-                      ": must be zero or positive");
-  }
-  config.frames.standoff_mm = config.tool.standoff_mm;
-  // frames.clear_body_mm leans the axis away from the body export's safety check tests: one body.
-  config.frames.body_radius_mm = config.tool.body_radius_mm;
-  config.frames.body_length_mm = config.tool.body_length_mm;
-  config.frames.nozzle_length_mm = config.tool.nozzle_length_mm;
-  config.resample.normal_radius_mm = config.extract_rim.normal_radius_mm;  // one neighbourhood
+}
 
-  validate_section("import", config.import);
-  validate_section("orient", config.orient);
-  validate_section("extract_rim", config.extract_rim);
-  validate_section("resample", config.resample);
-  validate_section("frames", config.frames);
-  validate_section("ik", config.ik);
-  validate_section("trajectory", config.trajectory);
-  validate_section("simulate", config.simulate);
-  validate_section("export", config.export_options);
-  gather_safety(config, origin);
-  if (config.cell.part_pose.empty() && config.cell.part_pose_mode != "auto") {
-    throw ConfigError(origin + ": key 'cell.part_pose' must be auto or [x, y, z, A, B, C]");
+JobConfig load_job_unchecked(const std::optional<std::string>& job_file,
+                             const std::vector<std::string>& overrides) {
+  Json root = Json::object();
+  std::string origin = "job";
+  if (job_file) {
+    origin = *job_file;
+    const std::string text = read_text(*job_file);
+    if (std::filesystem::path(*job_file).extension() == ".json") {
+      root = parse_json_job(text, origin);
+    } else {
+      root = parse_yaml_text(text, origin);
+    }
+    if (root.is_null()) root = Json::object();
+    if (!root.is_object()) throw ConfigError(origin + ": the job must be a mapping of sections");
   }
-  if (!config.cell.part_pose.empty()) pose_from_xyzabc(config.cell.part_pose, "cell.part_pose");
-  pose_from_xyzabc(config.tool.tcp, "tool.tcp");
+  for (const auto& assignment : overrides) apply_override(root, assignment);
+
+  JobConfig config;
+  Reader reader(root, origin);
+  visit_sections(config, reader);
+  reader.check_unknown();
+  resolve_exclusive_pairs(reader, origin, config);
+
+  // Derived fields (tool.* into frames and the safety gate, extract_rim.normal_radius_mm into
+  // resample, ...) take their values from the effective config, defaults included.
+  Writer effective;
+  visit_sections(std::as_const(config), effective);
+  Reader derived(effective.root, origin, true);
+  visit_sections(config, derived);
+  if (!config.cell.workspace_mm.empty() && config.cell.workspace_mm.size() == 6) {
+    const std::vector<double>& box = config.cell.workspace_mm;
+    config.safety.workspace_base_mm = Eigen::AlignedBox3d(Eigen::Vector3d(box[0], box[1], box[2]),
+                                                          Eigen::Vector3d(box[3], box[4], box[5]));
+  }
+
+  Validator validator;
+  visit_sections(std::as_const(config), validator);
   if (config.robot.empty()) throw ConfigError(origin + ": key 'robot' must not be empty");
   return config;
 }
@@ -569,9 +613,72 @@ JobConfig load_job(const std::optional<std::string>& job_file,
 
 std::string effective_config_json(const JobConfig& config) {
   Writer writer;
-  JobConfig copy = config;
-  bind_job(writer, copy);
+  visit_sections(config, writer);
   return writer.root.dump(2) + "\n";
+}
+
+void CellConfig::validate() const {
+  options::check_fields(*this);
+  placement.validate();
+  if (!workspace_mm.empty()) {
+    for (int k = 0; k < 3; ++k) {
+      if (!(workspace_mm[k] < workspace_mm[k + 3])) {
+        std::string list;
+        for (double v : workspace_mm) list += (list.empty() ? "" : ", ") + options::Checker::format(v);
+        throw std::invalid_argument("workspace_mm = [" + list + "]: must have min below max on every axis");
+      }
+    }
+  }
+}
+
+void ToolConfig::validate() const {
+  options::check_fields(*this);
+  if (body_radius_mm > 0 && !(body_length_mm > 0)) {
+    throw std::invalid_argument("body_length_mm = " + options::Checker::format(body_length_mm) +
+                                ": must be positive when body_radius_mm is set");
+  }
+}
+
+std::vector<OptionRow> option_rows(const std::string& section) {
+  Lister lister;
+  const JobConfig defaults{};
+  visit_sections(defaults, lister);
+  if (section.empty()) return lister.rows;
+  std::vector<OptionRow> rows;
+  for (const auto& row : lister.rows) {
+    if (row.key == section || row.key.starts_with(section + ".")) rows.push_back(row);
+  }
+  if (rows.empty()) {
+    throw ConfigError("help config: unknown section '" + io::one_line(section) +
+                      "' (the stages, robot, cell or tool)");
+  }
+  return rows;
+}
+
+std::vector<std::string> derived_sources(const std::string& section) {
+  SourceCollector collector(section);
+  const JobConfig defaults{};
+  visit_sections(defaults, collector);
+  return collector.sources;
+}
+
+std::string options_help(const std::string& section) {
+  std::ostringstream text;
+  for (const auto& row : option_rows(section)) {
+    text << row.key << "  " << (row.unit.empty() ? "-" : row.unit) << "  default " << row.default_value
+         << "  (" << row.values << ")  " << row.help << "\n";
+  }
+  return text.str();
+}
+
+std::string options_markdown(const std::string& section) {
+  std::ostringstream text;
+  text << "| key | default | unit | values | meaning |\n|---|---|---|---|---|\n";
+  for (const auto& row : option_rows(section)) {
+    text << "| `" << row.key << "` | `" << row.default_value << "` | " << row.unit << " | "
+         << row.values << " | " << row.help << " |\n";
+  }
+  return text.str();
 }
 
 }  // namespace solepath::pipeline

@@ -5,8 +5,11 @@
 
 #include "solepath/geometry/ray_caster.hpp"
 #include "solepath/geometry/types.hpp"
+#include "solepath/options/fields.hpp"
 
+#include <concepts>
 #include <string>
+#include <type_traits>
 
 namespace solepath::geometry {
 
@@ -22,6 +25,13 @@ struct OrientOptions {
   std::string toe = "auto";
   void validate() const;  ///< throws std::invalid_argument naming the field and its value
 };
+
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, OrientOptions>
+void visit_fields(Self& o, Visitor& v) {
+  v.text({"up", "", "mesh direction out of the bonding surface: auto, +x -x +y -y +z -z, or a vector \"x,y,z\" (normalised)"}, o.up);
+  v.text({"toe", "", "mesh direction from heel to toe, same forms; made perpendicular to up (at least 30 deg from parallel to it)"}, o.toe);
+}
 
 /// The sole frame T_mesh_sole: x heel to toe, z out of the bonding surface, y = z x x. Origin at
 /// the centre of the mesh's bounding box in the sole's x and y and at the highest point of the
@@ -51,8 +61,14 @@ struct OrientEvidence {
 };
 OrientEvidence orient_evidence(const TriMesh& mesh, const SoleFrame& frame);
 
+/// How extract_rim finds the outline (see extract_rim below).
+enum class RimMethod { outline, section, boundary };
+inline constexpr options::Choices<RimMethod, 3> kRimMethods{
+    {{RimMethod::outline, "outline"}, {RimMethod::section, "section"}, {RimMethod::boundary, "boundary"}}};
+constexpr std::string_view to_string(RimMethod m) noexcept { return options::name_of(kRimMethods, m); }
+
 struct ExtractRimOptions {
-  std::string method = "outline";     ///< outline | section | boundary
+  RimMethod method = RimMethod::outline;
   double inset_mm = 5;                ///< glue margin inside the outline
   double outline_depth_mm = 30;       ///< outline: sections down to this depth below the top
   double section_step_mm = 2;         ///< outline: spacing of those sections
@@ -62,6 +78,20 @@ struct ExtractRimOptions {
   double normal_radius_mm = 3;        ///< normals averaged over this radius (0 = face normal)
   void validate() const;
 };
+
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, ExtractRimOptions>
+void visit_fields(Self& o, Visitor& v) {
+  using options::Range;
+  v.choice({"method", "", "outline (sections in a band below the top), section (one plane) or boundary (an open patch's border)"}, o.method, kRimMethods);
+  v.number({"inset_mm", "mm", "glue margin inside the outline"}, o.inset_mm, Range{0, 1000, true});
+  v.number({"outline_depth_mm", "mm", "outline: sections down to this depth below the top"}, o.outline_depth_mm, Range{0, 1000, true});
+  v.number({"section_step_mm", "mm", "outline: spacing of the sections (the first at half a step)"}, o.section_step_mm, Range{0.01, 1000});
+  v.number({"section_depth_mm", "mm", "section: the plane's depth below the top"}, o.section_depth_mm, Range{0, 1000, true});
+  v.number({"outline_tolerance_mm", "mm", "outline simplified within this before the inset"}, o.outline_tolerance_mm, Range{0, 1});
+  v.number({"drape_spacing_mm", "mm", "the inset is draped at least this densely"}, o.drape_spacing_mm, Range{0.001, 100});
+  v.number({"normal_radius_mm", "mm", "neighbourhood of the normals (resample uses it too); 0 = face normal"}, o.normal_radius_mm, Range{0, 50});
+}
 
 /// The rim: the sole's outline seen along z, inset in 2D, draped onto the bonding surface.
 /// outline: the 2D union of every closed section loop (CGAL slicer, one AABB tree) in the band
@@ -73,13 +103,32 @@ struct ExtractRimOptions {
 /// the sole frame (Embree), keeping the first hit and the neighbourhood-averaged normal.
 Rim extract_rim(const RayCaster& caster, const SoleFrame& frame, const ExtractRimOptions& options);
 
+/// Where the resampled loop starts (see resample below).
+enum class StartRule { heel, toe, medial, lateral };
+inline constexpr options::Choices<StartRule, 4> kStartRules{{{StartRule::heel, "heel"},
+                                                             {StartRule::toe, "toe"},
+                                                             {StartRule::medial, "medial"},
+                                                             {StartRule::lateral, "lateral"}}};
+constexpr std::string_view to_string(StartRule r) noexcept { return options::name_of(kStartRules, r); }
+
 struct ResampleOptions {
   double spacing_mm = 4;        ///< target spacing (0 = use `points`)
   int points = 0;               ///< number of points (0 = use `spacing_mm`)
-  std::string start = "heel";   ///< heel | toe | medial | lateral
-  double normal_radius_mm = 3;  ///< as extract_rim's (config: extract_rim.normal_radius_mm)
+  StartRule start = StartRule::heel;
+  double normal_radius_mm = 3;  ///< as extract_rim's (derived: extract_rim.normal_radius_mm)
   void validate() const;
 };
+
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, ResampleOptions>
+void visit_fields(Self& o, Visitor& v) {
+  using options::Range;
+  // Bounds that keep a typing slip from asking for millions of points (a sole's rim is < 2 m).
+  v.number({"spacing_mm", "mm", "target spacing (0 when points is set)"}, o.spacing_mm, Range{0.01, options::kInf, false, false, true});
+  v.integer({"points", "", "number of points (the paper: 146; 0 when spacing_mm is set)"}, o.points, Range{3, 100000, false, false, true});
+  v.choice({"start", "", "the first point: heel, toe, medial or lateral (where the rim crosses mid-length on the arch side or the other)"}, o.start, kStartRules);
+  v.number({"normal_radius_mm", "mm", "the normals' neighbourhood", "extract_rim.normal_radius_mm"}, o.normal_radius_mm, Range{0, 50});
+}
 
 /// Equal arc-length points running counter-clockwise seen from the tool (+z of the sole), from
 /// the start point: heel = the rim point of smallest sole x, toe = largest x, medial / lateral =
@@ -89,11 +138,22 @@ struct ResampleOptions {
 RimPath resample(const Rim& rim, const RayCaster& caster, const SoleFrame& frame,
                  const ResampleOptions& options);
 
+/// surface: the tool axis on the surface normal; paper: the seed paper's three-point method.
+enum class FramesMethod { surface, paper };
+inline constexpr options::Choices<FramesMethod, 2> kFramesMethods{
+    {{FramesMethod::surface, "surface"}, {FramesMethod::paper, "paper"}}};
+constexpr std::string_view to_string(FramesMethod m) noexcept { return options::name_of(kFramesMethods, m); }
+
+/// The tool's spin about its axis: x along the path (tangent), toward the sole's +x (fixed), or
+/// left free for ik to choose per point (optimal, ToolPath::spin_free).
+enum class SpinRule { tangent, fixed, optimal };
+inline constexpr options::Choices<SpinRule, 3> kSpinRules{
+    {{SpinRule::tangent, "tangent"}, {SpinRule::fixed, "fixed"}, {SpinRule::optimal, "optimal"}}};
+constexpr std::string_view to_string(SpinRule r) noexcept { return options::name_of(kSpinRules, r); }
+
 struct FramesOptions {
-  std::string method = "surface";  ///< "surface" or "paper"
-  /// "tangent" (x along the path), "fixed" (x toward the sole's +x) or "optimal" (the spin about
-  /// the tool axis left free: ik picks it per point, ToolPath::spin_free)
-  std::string spin = "optimal";
+  FramesMethod method = FramesMethod::surface;
+  SpinRule spin = SpinRule::optimal;
   double lead_deg = 0;             ///< tilt forward along the travel
   double tilt_deg = 0;             ///< tilt toward the left of the travel seen from above
   double standoff_mm = 0;          ///< TCP this far out along the normal (config: tool.standoff_mm)
@@ -111,6 +171,22 @@ struct FramesOptions {
   double nozzle_length_mm = 10;
   void validate() const;
 };
+
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, FramesOptions>
+void visit_fields(Self& o, Visitor& v) {
+  using options::Range;
+  v.choice({"method", "", "surface (tool axis on the surface normal) or paper (the seed paper's three-point method)"}, o.method, kFramesMethods);
+  v.choice({"spin", "", "optimal (left free, chosen per point by ik), tangent (x along the path) or fixed (x toward the sole's +x)"}, o.spin, kSpinRules);
+  v.number({"lead_deg", "deg", "forward lean along the travel (surface only)"}, o.lead_deg, Range{-60, 60, true, true});
+  v.number({"tilt_deg", "deg", "lean to the left of the travel (surface only)"}, o.tilt_deg, Range{-60, 60, true, true});
+  v.number({"standoff_mm", "mm", "TCP out along the normal", "tool.standoff_mm"}, o.standoff_mm, options::kNonNegative);
+  v.number({"smooth_mm", "mm", "surface: tool axis = the normals averaged along the path, Gaussian sigma in arc length; 0 = the normal itself"}, o.smooth_mm, Range{0, 1000});
+  v.number({"clear_body_mm", "mm", "surface: lean the axis away where the gun's body (tool.body_*) would meet the sole, blended along the path with this Gaussian sigma; 0 = off"}, o.clear_body_mm, Range{0, 1000});
+  v.number({"body_radius_mm", "mm", "the gun's body", "tool.body_radius_mm"}, o.body_radius_mm, options::kNonNegative);
+  v.number({"body_length_mm", "mm", "the gun's body", "tool.body_length_mm"}, o.body_length_mm, options::kNonNegative);
+  v.number({"nozzle_length_mm", "mm", "the nozzle in front of the body", "tool.nozzle_length_mm"}, o.nozzle_length_mm, options::kNonNegative);
+}
 
 /// Tool poses in the part (= sole) frame. surface: tool z = -normal (averaged along the path over
 /// smooth_mm when set), x along the tangent projected

@@ -4,16 +4,39 @@
 
 #include "solepath/geometry/ray_caster.hpp"
 #include "solepath/geometry/types.hpp"
+#include "solepath/options/fields.hpp"
 
+#include <concepts>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace solepath::io {
 
+/// The length unit of the file's numbers; automatic: the unit that makes it sole-sized.
+enum class Units { automatic, mm, cm, m, in };
+inline constexpr options::Choices<Units, 5> kUnitNames{{{Units::automatic, "auto"},
+                                                        {Units::mm, "mm"},
+                                                        {Units::cm, "cm"},
+                                                        {Units::m, "m"},
+                                                        {Units::in, "in"}}};
+constexpr std::string_view to_string(Units u) noexcept { return options::name_of(kUnitNames, u); }
+
+/// Which reader opens a mesh file: ours for STL and PLY and assimp for the rest (automatic),
+/// ours only (native), or assimp for every format (assimp).
+enum class Reader { automatic, native, assimp };
+inline constexpr options::Choices<Reader, 3> kReaderNames{
+    {{Reader::automatic, "auto"}, {Reader::native, "native"}, {Reader::assimp, "assimp"}}};
+
+/// The surface a scan's points become: Poisson (closed, floor-sealed) or greedy projection.
+enum class ScanSurface { poisson, greedy };
+inline constexpr options::Choices<ScanSurface, 2> kScanSurfaces{
+    {{ScanSurface::poisson, "poisson"}, {ScanSurface::greedy, "greedy"}}};
+
 struct ImportOptions {
-  std::string units = "auto";    ///< auto | mm | cm | m | in
-  std::string reader = "auto";   ///< auto (native for STL and PLY, assimp otherwise) | native | assimp
+  Units units = Units::automatic;
+  Reader reader = Reader::automatic;
 
   // Scans (PCD, PLY without faces, XYZ/CSV text), through PCL in libsolepath_scan.
   int scan_outlier_k = 16;           ///< neighbours of the statistical outlier filter
@@ -23,12 +46,30 @@ struct ImportOptions {
   double scan_floor_distance_mm = 1.0;  ///< points this close to the floor plane are floor, mm
   double scan_cluster_mm = 3.0;      ///< gap that separates the sole from other objects, mm
   double scan_smooth_mm = 3.0;       ///< moving least squares radius (0 = none), mm
-  std::string scan_surface = "poisson";  ///< poisson (closed, floor-sealed) | greedy (projection triangulation)
+  ScanSurface scan_surface = ScanSurface::poisson;
   double scan_max_edge_mm = 4.0;     ///< greedy: longest triangle edge (search radius), mm
   int scan_poisson_depth = 8;        ///< poisson: octree depth (8: cells of 1/256 of the extent)
 
   void validate() const;  ///< throws std::invalid_argument naming the field and its value
 };
+
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, ImportOptions>
+void visit_fields(Self& o, Visitor& v) {
+  using options::Range;
+  v.choice({"units", "", "the file's length unit: auto (the one that makes a 100-400 mm sole), mm, cm, m or in"}, o.units, kUnitNames);
+  v.choice({"reader", "", "auto (native for STL and PLY, assimp for the rest), native (STL and PLY only) or assimp"}, o.reader, kReaderNames);
+  v.integer({"scan_outlier_k", "", "neighbours of the statistical outlier filter (0 = no filter)"}, o.scan_outlier_k, Range{0, 1000});
+  v.number({"scan_outlier_std", "", "standard deviations beyond the mean neighbour distance that make an outlier"}, o.scan_outlier_std, options::kPositive);
+  v.number({"scan_voxel_mm", "mm", "voxel grid leaf (one averaged point per voxel)"}, o.scan_voxel_mm, options::kPositive);
+  v.flag({"scan_remove_floor", "", "look for the plane the sole lies on and remove it"}, o.scan_remove_floor);
+  v.number({"scan_floor_distance_mm", "mm", "points this close to the floor plane are floor"}, o.scan_floor_distance_mm, options::kPositive);
+  v.number({"scan_cluster_mm", "mm", "gap that separates the sole from other objects"}, o.scan_cluster_mm, options::kPositive);
+  v.number({"scan_smooth_mm", "mm", "moving least squares radius (0 = no smoothing, normals only)"}, o.scan_smooth_mm, options::kNonNegative);
+  v.choice({"scan_surface", "", "poisson (closed, floor-sealed) or greedy (projection triangulation)"}, o.scan_surface, kScanSurfaces);
+  v.number({"scan_max_edge_mm", "mm", "greedy: search radius = longest triangle edge; must exceed the voxel"}, o.scan_max_edge_mm, options::kPositive);
+  v.integer({"scan_poisson_depth", "", "Poisson octree depth (8: cells of 1/256 of the extent, about 1.2 mm for a sole)"}, o.scan_poisson_depth, Range{4, 12});
+}
 
 /// What the mesh checks found and did (counts; the warnings say the same in words).
 struct MeshChecks {

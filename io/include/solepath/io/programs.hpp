@@ -4,6 +4,7 @@
 
 #include "solepath/kinematics/robot.hpp"
 #include "solepath/kinematics/stages.hpp"
+#include "solepath/options/fields.hpp"
 
 #include <Eigen/Geometry>
 
@@ -25,8 +26,26 @@ struct ExportOptions {
   double gun_off_lead_ms = 0;         ///< switch off this long before the last process point
   double blend_mm = 1;                ///< corner zone, mapped to each vendor's
   bool force = false;                 ///< write even when safety checks fail (with a warning)
+  // The safety gate's margins (SafetyOptions takes them from here).
+  double joint_margin_deg = 1;        ///< every joint at least this far inside its limits
+  double wrist_margin_deg = 1;        ///< the wrist at least this far from its singularity
   void validate() const;
 };
+
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, ExportOptions>
+void visit_fields(Self& o, Visitor& v) {
+  using options::Range;
+  v.texts({"formats", "", "any of krl, rapid, urscript, fanuc; empty = the robot vendor's, all four for a robot with no vendor or one without a writer"}, o.formats);
+  v.text({"name", "", "program name; empty = the mesh file's name; made an identifier every language accepts"}, o.name);
+  v.integer({"glue_output", "", "digital output of the gun: KRL $OUT[1..8192], Fanuc DO[1..32767], URScript set_digital_out(0..7), RAPID signal do<n>"}, o.glue_output, options::kNonNegative);
+  v.number({"gun_on_lead_ms", "ms", "switch the gun on this long before the first process point"}, o.gun_on_lead_ms, options::kNonNegative);
+  v.number({"gun_off_lead_ms", "ms", "switch it off this long before the last process point"}, o.gun_off_lead_ms, options::kNonNegative);
+  v.number({"blend_mm", "mm", "corner zone, mapped to each vendor's (0 = exact stop everywhere)"}, o.blend_mm, options::kNonNegative);
+  v.flag({"force", "", "write the programs even when a safety check fails, with a WARNING line per problem in every file"}, o.force);
+  v.number({"joint_margin_deg", "deg", "every joint, at every row and along every move, at least this far inside its limits"}, o.joint_margin_deg, options::kNonNegative);
+  v.number({"wrist_margin_deg", "deg", "the wrist at least this far from its singularity, at rows and along the moves"}, o.wrist_margin_deg, Range{0, 90, false, true});
+}
 
 struct ProgramFile {
   std::string file_name;   ///< e.g. "paper_sole.src"
@@ -92,6 +111,20 @@ struct SafetyOptions {
   double line_step_deg = 1;
   void validate() const;  ///< throws std::invalid_argument naming the field and its value
 };
+
+/// The gate's options come from other sections (derived fields); workspace_base_mm is built from
+/// cell.workspace_mm by the job reader, and the line steps are fixed.
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, SafetyOptions>
+void visit_fields(Self& o, Visitor& v) {
+  using options::Range;
+  v.number({"joint_margin_deg", "deg", "joint margin", "export.joint_margin_deg"}, o.joint_margin_deg, options::kNonNegative);
+  v.number({"max_step_deg", "deg", "largest joint step", "ik.max_step_deg"}, o.max_step_deg, Range{0, 180, true});
+  v.number({"wrist_margin_deg", "deg", "wrist margin", "export.wrist_margin_deg"}, o.wrist_margin_deg, Range{0, 90, false, true});
+  v.number({"body_radius_mm", "mm", "the gun's body", "tool.body_radius_mm"}, o.body_radius_mm, options::kNonNegative);
+  v.number({"body_length_mm", "mm", "the gun's body", "tool.body_length_mm"}, o.body_length_mm, options::kNonNegative);
+  v.number({"nozzle_length_mm", "mm", "the nozzle", "tool.nozzle_length_mm"}, o.nozzle_length_mm, options::kNonNegative);
+}
 
 struct SafetyReport {
   /// One line per kind of problem (the first place it occurs, and how often); empty = safe.

@@ -17,6 +17,13 @@ struct PlacementOptions {
   void validate() const;
 };
 
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, PlacementOptions>
+void visit_fields(Self& o, Visitor& v) {
+  v.number({"table_z_mm", "mm", "auto placement: height of the table top (the sole's lowest point) in the base frame"}, o.table_z_mm, options::kFinite);
+  v.number({"azimuth_range_deg", "deg", "auto placement: the sole's centre within this of the base x axis"}, o.azimuth_range_deg, options::Range{0, 180});
+}
+
 struct Placement {
   Eigen::Isometry3d T_base_part = Eigen::Isometry3d::Identity();
   double clearance = 0;     ///< JointPath::min_clearance at this placement (0..1)

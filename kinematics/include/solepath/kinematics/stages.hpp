@@ -4,11 +4,14 @@
 #pragma once
 
 #include "solepath/kinematics/robot.hpp"
+#include "solepath/options/fields.hpp"
 
 #include <Eigen/Geometry>
 
 #include <array>
+#include <concepts>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace solepath::kinematics {
@@ -40,6 +43,18 @@ struct IkOptions {
   bool smooth_spin = true;
   void validate() const;
 };
+
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, IkOptions>
+void visit_fields(Self& o, Visitor& v) {
+  using options::Range;
+  v.number({"max_step_deg", "deg", "largest change of any joint between neighbouring poses"}, o.max_step_deg, Range{0, 180, true});
+  v.flag({"closed", "", "the poses form a closed loop: the step back to pose 0 must pass too"}, o.closed);
+  v.integer({"spin_samples", "", "spin candidates per pose when the spin is free (36: every 10 deg)"}, o.spin_samples, Range{1, 3600});
+  v.number({"wrist_margin_deg", "deg", "solutions nearer the wrist singularity are not used; 0 allows passing it"}, o.wrist_margin_deg, Range{0, 90, false, true});
+  v.number({"clearance_weight", "rad^2", "weight of the clearance term against joint motion in the branch search"}, o.clearance_weight, options::kNonNegative);
+  v.flag({"smooth_spin", "", "smooth the chosen spins after the search (free spin)"}, o.smooth_spin);
+}
 
 /// Whether the tool's spin about its z axis is fixed by the poses or free for ik to choose
 /// (geometry::ToolPath::spin_free, frames.spin: optimal).
@@ -107,6 +122,19 @@ struct TrajectoryOptions {
   double ramp_accel_mm_s2 = 20;
   void validate() const;
 };
+
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, TrajectoryOptions>
+void visit_fields(Self& o, Visitor& v) {
+  using options::Range;
+  const Range positive_or_zero{0, options::kInf, true, false, true};
+  v.number({"speed_mm_s", "mm/s", "process TCP speed (0 = use sample_time_s)"}, o.speed_mm_s, positive_or_zero);
+  v.number({"sample_time_s", "s", "time per process interval, the paper's 0.1 s (0 = use speed_mm_s); sets the speed from the loop's length"}, o.sample_time_s, positive_or_zero);
+  v.number({"approach_mm", "mm", "lead-in and lead-out distance along the tool axis (0 = none)"}, o.approach_mm, options::kNonNegative);
+  v.number({"approach_speed_mm_s", "mm/s", "speed of the lead-in and lead-out moves"}, o.approach_speed_mm_s, options::kPositive);
+  v.number({"overlap_mm", "mm", "distance past the start point, for a closed bead; less than the loop"}, o.overlap_mm, options::kNonNegative);
+  v.number({"ramp_accel_mm_s2", "mm/s^2", "peak TCP acceleration of the run-up and run-out; also how gently a slow-down blends in"}, o.ramp_accel_mm_s2, options::kPositive);
+}
 
 enum class Segment { approach, process, retract };
 const char* to_string(Segment segment) noexcept;
@@ -199,8 +227,14 @@ struct JointReference {
 };
 JointReference interpolate_joints(const Trajectory& trajectory, double t) noexcept;
 
+/// The model the tracking simulation drives (see simulate_tracking).
+enum class Plant { double_integrator, rigid_body };
+inline constexpr options::Choices<Plant, 2> kPlants{
+    {{Plant::double_integrator, "double_integrator"}, {Plant::rigid_body, "rigid_body"}}};
+constexpr std::string_view to_string(Plant p) noexcept { return options::name_of(kPlants, p); }
+
 struct SimulateOptions {
-  std::string plant = "double_integrator";
+  Plant plant = Plant::double_integrator;
   double step_s = 0.001;                                   ///< fixed RK4 step
   Joints kp{3500, 4000, 3900, 4000, 3500, 3500};           ///< Table 1 of the seed paper
   Joints ki{150, 180, 170, 200, 150, 150};
@@ -218,6 +252,24 @@ struct SimulateOptions {
   double record_period_s = 0.01;   ///< spacing of TrackingResult::samples
   void validate() const;
 };
+
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, SimulateOptions>
+void visit_fields(Self& o, Visitor& v) {
+  using options::Range;
+  const options::ListShape six{6};
+  v.choice({"plant", "", "double_integrator (unit inertia per joint) or rigid_body (the arm's own inertia and gravity)"}, o.plant, kPlants);
+  // The filter poles near -500 +- 866j /s need a step of 1 ms or less.
+  v.number({"step_s", "s", "RK4 step; split further when the plant needs it"}, o.step_s, Range{0, 0.001, true});
+  v.numbers({"kp", "1/s^2", "proportional gains per joint (paper Table 1; N m/rad on the rigid body)"}, o.kp, six, options::kPositive);
+  v.numbers({"ki", "1/s^3", "integral gains per joint"}, o.ki, six, options::kNonNegative);
+  v.numbers({"kd", "1/s", "derivative gains per joint"}, o.kd, six, options::kPositive);
+  v.number({"filter_n", "1/s", "filter coefficient N = 1/tau_f"}, o.filter_n, options::kPositive);
+  v.flag({"feedforward", "", "add the reference's inverse dynamics (not in the paper)"}, o.feedforward);
+  v.flag({"paper_start", "", "start at rest on the first process row with the reference at full speed"}, o.paper_start);
+  v.number({"settle_fraction", "", "settled when the error stays below this fraction of its peak"}, o.settle_fraction, Range{0, 1, true, true});
+  v.number({"record_period_s", "s", "spacing of the recorded samples"}, o.record_period_s, options::kPositive);
+}
 
 struct TrackingSample {
   double t = 0;

@@ -9,9 +9,11 @@
 #include "solepath/kinematics/placement.hpp"
 #include "solepath/kinematics/stages.hpp"
 
+#include <concepts>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace solepath::pipeline {
@@ -23,15 +25,24 @@ class ConfigError : public std::invalid_argument {
 };
 
 struct CellConfig {
-  /// "auto", or the sole (part) frame in the robot base as [x, y, z, A, B, C] (mm, deg, Z-Y'-X'').
-  std::string part_pose_mode = "auto";
+  /// The sole (part) frame in the robot base as [x, y, z, A, B, C] (mm, deg, Z-Y'-X''); empty =
+  /// auto (ik places the sole, cell.placement).
   std::vector<double> part_pose;
   /// Where part_pose: auto searches (cell.table_z_mm, cell.azimuth_range_deg).
   kinematics::PlacementOptions placement;
   /// The box every TCP position must stay in, base frame, [xmin, ymin, zmin, xmax, ymax, zmax]
   /// in mm; empty = no workspace limit. Checked before export (docs/safety.md).
   std::vector<double> workspace_mm;
+  void validate() const;
 };
+
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, CellConfig>
+void visit_fields(Self& o, Visitor& v) {
+  v.numbers({"part_pose", "mm, deg", "the sole frame in the robot base as [x, y, z, A, B, C] (Z-Y'-X''), or auto: ik places it on the table in front of the robot with the largest margin"}, o.part_pose, options::ListShape{6, true, "auto"}, options::kFinite);
+  visit_fields(o.placement, v);
+  v.numbers({"workspace_mm", "mm", "the box every TCP position must stay in, base frame, [xmin, ymin, zmin, xmax, ymax, zmax]; empty = none"}, o.workspace_mm, options::ListShape{6, true}, options::kFinite);
+}
 
 struct ToolConfig {
   std::vector<double> tcp{0, 0, 0, 0, 0, 0};  ///< flange -> TCP as [x, y, z, A, B, C]
@@ -41,7 +52,19 @@ struct ToolConfig {
   double body_radius_mm = 15;
   double body_length_mm = 150;
   double nozzle_length_mm = 10;
+  void validate() const;
 };
+
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, ToolConfig>
+void visit_fields(Self& o, Visitor& v) {
+  using options::kNonNegative;
+  v.numbers({"tcp", "mm, deg", "flange to TCP as [x, y, z, A, B, C]; the paper robot's d7 already reaches the gun tip"}, o.tcp, options::ListShape{6}, options::kFinite);
+  v.number({"standoff_mm", "mm", "TCP distance out along the surface normal"}, o.standoff_mm, kNonNegative);
+  v.number({"body_radius_mm", "mm", "the gun's body, a cylinder on the tool axis checked against the sole before export (frames.clear_body_mm leans away from it); 0 = not checked"}, o.body_radius_mm, kNonNegative);
+  v.number({"body_length_mm", "mm", "the body's length"}, o.body_length_mm, kNonNegative);
+  v.number({"nozzle_length_mm", "mm", "the nozzle in front of the body (TCP to the body's front face); it touches the sole by design and is not checked"}, o.nozzle_length_mm, kNonNegative);
+}
 
 struct JobConfig {
   io::ImportOptions import;
@@ -53,8 +76,8 @@ struct JobConfig {
   kinematics::TrajectoryOptions trajectory;
   kinematics::SimulateOptions simulate;
   io::ExportOptions export_options;  ///< config key "export"
-  /// The checks before export, gathered from tool.body_*, cell.workspace_mm,
-  /// export.joint_margin_deg, export.wrist_margin_deg and ik.max_step_deg by load_job.
+  /// The checks before export: derived fields (tool.body_*, export.joint_margin_deg,
+  /// export.wrist_margin_deg, ik.max_step_deg) and the box of cell.workspace_mm, filled by load_job.
   io::SafetyOptions safety;
   std::string robot = "paper2014";   ///< preset name or path to a robot YAML file
   CellConfig cell;
@@ -70,6 +93,26 @@ JobConfig load_job(const std::optional<std::string>& job_file,
 
 /// Every option with its value, nested like the job file, as pretty-printed JSON.
 std::string effective_config_json(const JobConfig& config);
+
+/// One option as `solepath help config` lists it.
+struct OptionRow {
+  std::string key;            ///< dotted: "extract_rim.inset_mm"
+  std::string unit;           ///< "mm", "" for none
+  std::string default_value;  ///< as JSON: 5, "outline", [0, 0, 0, 0, 0, 0]
+  std::string values;         ///< "from 0 to 1000", "outline, section or boundary", ...
+  std::string help;
+};
+
+/// Every option of the job (of one section when `section` is given), in job-file order, from
+/// the field tables with the defaults of a JobConfig{}. Throws ConfigError for an unknown section.
+std::vector<OptionRow> option_rows(const std::string& section = {});
+/// The options another section's values are copied into `section`'s derived fields from
+/// (frames: tool.standoff_mm, tool.body_radius_mm, ...), as dotted keys.
+std::vector<std::string> derived_sources(const std::string& section);
+/// The rows as one line each ("section.key  unit  default  values  help").
+std::string options_help(const std::string& section = {});
+/// The rows of one section as the Markdown table of docs/stages/ and docs/configuration.md.
+std::string options_markdown(const std::string& section);
 
 /// Pose [x, y, z, A, B, C] (mm, deg, Z-Y'-X'') to a transform; `key` names it in errors.
 Eigen::Isometry3d pose_from_xyzabc(const std::vector<double>& pose, const std::string& key);

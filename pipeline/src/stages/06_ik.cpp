@@ -1,0 +1,197 @@
+// The ik stage (docs/stages/ik.md).
+#include "stage.hpp"
+
+#include "saved_state.hpp"
+#include "solepath/io/error.hpp"
+
+#include "solepath/kinematics/placement.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace solepath::pipeline {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+using namespace state;
+
+constexpr double kDeg = 180 / std::numbers::pi;
+
+/// The robot the job runs on, into report.json before ik's own section. An OPW arm gives its
+/// OPW parameters as "opw", a UR arm its DH lengths as "ur" instead (DESIGN.md).
+Json robot_section(const kinematics::Robot& robot) {
+  Json section = {{"name", robot.name},
+                  {"vendor", robot.vendor},
+                  {"verified", robot.verified},
+                  {"class", kinematics::to_string(robot.kinematic_class)},
+                  {"offsets_deg", joints_deg(robot.offsets)},
+                  {"signs", robot.signs}};
+  if (robot.kinematic_class == kinematics::KinematicClass::ur) {
+    section["ur"] = {{"d1", robot.ur.d1}, {"a2", robot.ur.a2}, {"a3", robot.ur.a3},
+                     {"d4", robot.ur.d4}, {"d5", robot.ur.d5}, {"d6", robot.ur.d6}};
+  } else {
+    section["opw"] = {{"a1", robot.opw.a1}, {"a2", robot.opw.a2}, {"b", robot.opw.b},
+                      {"c1", robot.opw.c1}, {"c2", robot.opw.c2}, {"c3", robot.opw.c3},
+                      {"c4", robot.opw.c4}};
+  }
+  return section;
+}
+
+/// cell.part_pose: auto. The sole rests on the table with its lowest point; the placement with
+/// the largest margin is kept.
+kinematics::JointPath place_and_solve(ChainState& state, kinematics::Spin spin) {
+  const CellConfig& cell_config = state.config.cell;
+  const Eigen::Isometry3d T_sole_mesh = state.frame.T_mesh_sole.inverse();
+  double bottom = INFINITY;
+  for (const Eigen::Vector3d& v : state.imported.mesh->vertices) {
+    bottom = std::min(bottom, (T_sole_mesh * v).z());
+  }
+  kinematics::Placement placement =
+      kinematics::place_part(state.tools.T_part_tcp, bottom, state.robot, state.cell,
+                             state.config.ik, spin, cell_config.placement);
+  state.cell.T_base_part = placement.T_base_part;
+  state.report[names::kCellSection] = {{"part_pose_base", pose_json(state.cell.T_base_part)},
+                                       {"tcp_flange", pose_json(state.cell.T_flange_tcp)},
+                                       {"placement", "auto"},
+                                       {"table_z_mm", cell_config.placement.table_z_mm},
+                                       {"placement_clearance", placement.clearance},
+                                       {"placements_evaluated", placement.evaluated}};
+  return std::move(placement.path);
+}
+
+class IkStage final : public Stage {
+ public:
+  std::string_view name() const override { return names::kIk; }
+  std::vector<std::string_view> sections() const override { return {names::kRobotSection, names::kCellSection, names::kIkSection}; }
+
+  std::vector<std::string_view> inputs() const override { return {"robot", "cell", "tool"}; }
+
+  void run(ChainState& state) const override {
+    // The robot and the cell are known before ik; they go into the report with it.
+    state.report[names::kRobotSection] = robot_section(state.robot);
+    const kinematics::Spin spin =
+        state.tools.spin_free ? kinematics::Spin::free : kinematics::Spin::fixed;
+    if (state.config.cell.part_pose.empty()) {
+      state.joints = place_and_solve(state, spin);
+      return;
+    }
+    state.cell.T_base_part = pose_from_xyzabc(state.config.cell.part_pose, "cell.part_pose");
+    state.report[names::kCellSection] = {{"part_pose_base", pose_json(state.cell.T_base_part)},
+                                         {"tcp_flange", pose_json(state.cell.T_flange_tcp)},
+                                         {"placement", "config"}};
+    state.joints = kinematics::solve_ik(state.tools.T_part_tcp, state.robot, state.cell,
+                                        state.config.ik, spin);
+  }
+
+  Json report(ChainState& state, const fs::path& dir) const override {
+    const kinematics::JointPath& j = state.joints;
+    Json summary;
+
+          state.report[names::kIkSection] = {{"robot", state.robot.name},
+                          {"reachable", j.reachable},
+                          {"unreachable", j.unreachable},
+                          {"branch", j.branch_name},
+                          {"spin", state.tools.spin_free ? "free" : "fixed"},
+                          {"max_fk_error_mm", j.max_fk_error_mm},
+                          {"max_joint_step_deg", j.max_joint_step_deg},
+                          {"min_wrist_angle_deg", j.min_wrist_angle_deg},
+                          {"min_clearance", j.min_clearance},
+                          {"closing_turns", j.closing_turns}};
+          summary = state.report[names::kIkSection];
+          if (dir.empty()) return summary;
+          io::CsvWriter csv({"i", "j1_deg", "j2_deg", "j3_deg", "j4_deg", "j5_deg", "j6_deg",
+                             "spin_deg"});
+          for (std::size_t i = 0; i < j.q.size(); ++i) {
+            csv.add(i);
+            for (double v : j.q[i]) csv.add(v * kDeg);
+            csv.add(i < j.spin.size() ? j.spin[i] * kDeg : 0.0);
+            csv.end_row();
+          }
+          io::write_file_atomic(dir / "joints.csv", csv.text());
+    return summary;
+  }
+
+  bool save(const ChainState& chain, Json& state, const fs::path& dir) const override {
+    const kinematics::JointPath& j = chain.joints;
+
+  const bool with_poses = j.T_base_tcp.size() == j.q.size();
+  const bool with_spin = j.spin.size() == j.q.size() && !j.q.empty();
+  state = {{"branch", j.branch},
+           {"branch_name", j.branch_name},
+           {"reachable", j.reachable},
+           {"unreachable", j.unreachable},
+           {"max_fk_error_mm", number(j.max_fk_error_mm)},
+           {"max_joint_step_deg", number(j.max_joint_step_deg)},
+           {"min_wrist_angle_deg", number(j.min_wrist_angle_deg)},
+           {"min_clearance", number(j.min_clearance)},
+           {"closing_turns", j.closing_turns},
+           // The cell as ik completed it (cell.part_pose: auto places the sole), for the later stages.
+           {"T_base_part", transform_json(chain.cell.T_base_part)},
+           {"T_flange_tcp", transform_json(chain.cell.T_flange_tcp)},
+           {"joints_file", "state_joints.csv"},
+           {"with_poses", with_poses},
+           {"with_spin", with_spin}};
+  std::vector<std::string> header{"i"};
+  for (const auto& name : joint_columns("")) header.push_back(name);
+  if (with_poses) {
+    for (const auto& name : pose_columns()) header.push_back(name);
+  }
+  if (with_spin) header.push_back("spin_rad");
+  io::CsvWriter csv(header);
+  for (std::size_t i = 0; i < j.q.size(); ++i) {
+    csv.add(i);
+    add_joints(csv, j.q[i]);
+    if (with_poses) add_pose(csv, j.T_base_tcp[i]);
+    if (with_spin) csv.add(j.spin[i]);
+    csv.end_row();
+  }
+  io::write_file_atomic(dir / "state_joints.csv", csv.text());
+    return true;
+  }
+
+  void load(const fs::path& dir, const Json& state, ChainState& chain) const override {
+    kinematics::JointPath& j = chain.joints;
+
+  const fs::path file = dir / read<std::string>(state, "joints_file", dir);
+  const io::CsvTable table = io::read_csv(file);
+  const std::size_t q = columns_of(table, joint_columns(""), file);
+  const bool with_poses = read<bool>(state, "with_poses", dir);
+  const std::size_t pose = with_poses ? columns_of(table, pose_columns(), file) : 0;
+  const bool with_spin = read<bool>(state, "with_spin", dir);
+  const std::size_t spin = with_spin ? table.column("spin_rad") : 0;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    j.q.push_back(read_joints(table, r, q));
+    if (with_poses) j.T_base_tcp.push_back(read_pose(table, r, pose));
+    if (with_spin) j.spin.push_back(table.number(r, spin));
+  }
+  j.min_clearance = get_number(state, "min_clearance", dir);
+  const auto turns = state.find("closing_turns");
+  if (turns == state.end() || !turns->is_array() || turns->size() != 6) {
+    throw io::FileError((dir / "stage.json").string() + ": state.closing_turns must be six integers");
+  }
+  for (int k = 0; k < 6; ++k) j.closing_turns[k] = (*turns)[k].get<int>();
+  j.branch = static_cast<int>(read<long long>(state, "branch", dir));
+  j.branch_name = read<std::string>(state, "branch_name", dir);
+  j.reachable = static_cast<int>(read<long long>(state, "reachable", dir));
+  j.unreachable = static_cast<int>(read<long long>(state, "unreachable", dir));
+  j.max_fk_error_mm = get_number(state, "max_fk_error_mm", dir);
+  j.max_joint_step_deg = get_number(state, "max_joint_step_deg", dir);
+  j.min_wrist_angle_deg = get_number(state, "min_wrist_angle_deg", dir);
+  chain.cell.T_base_part = get_transform(state, "T_base_part", dir);
+  chain.cell.T_flange_tcp = get_transform(state, "T_flange_tcp", dir);
+  }
+
+  void show(const ChainState& state, ReportData& page) const override { page.add(state.joints); }
+};
+
+}  // namespace
+
+const Stage& ik_stage() {
+  static const IkStage stage;
+  return stage;
+}
+
+}  // namespace solepath::pipeline

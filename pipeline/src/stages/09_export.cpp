@@ -1,0 +1,105 @@
+// The export stage (docs/stages/export.md).
+#include "stage.hpp"
+
+#include "saved_state.hpp"
+#include "solepath/io/error.hpp"
+
+#include "solepath/io/programs.hpp"
+#include "solepath/io/sha256.hpp"
+#include "solepath/pipeline/commands.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace solepath::pipeline {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+using namespace state;
+
+class ExportStage final : public Stage {
+ public:
+  std::string_view name() const override { return names::kExport; }
+  std::vector<std::string_view> sections() const override { return {names::kProgramsSection, names::kSafetySection}; }
+
+  void run(ChainState& state) const override {
+    const JobConfig& config = state.config;
+    const std::string mesh = state.request.mesh;
+    io::ProgramContext context;
+    context.version = version();
+    context.input_name = fs::path(mesh).filename().string();
+    context.input_sha256 = state.imported.sha256;
+    context.config_hash = io::sha256_hex(state.effective.dump());
+    const std::string name = config.export_options.name.empty()
+                                 ? io::program_identifier(fs::path(mesh).stem().string())
+                                 : config.export_options.name;
+    // The last line before a program exists (docs/safety.md): the rows as the controller will
+    // run them, and the gun's body against the sole mesh.
+    state.safety = io::require_safe_program(state.trajectory, state.robot, state.cell,
+                                            state.imported.caster.get(), state.frame.T_mesh_sole,
+                                            config.safety, config.export_options.force);
+    constexpr std::size_t kListed = 10;
+    for (std::size_t k = 0; k < std::min(state.safety.problems.size(), kListed); ++k) {
+      context.warnings.push_back(state.safety.problems[k]);
+    }
+    state.programs = io::make_programs(state.trajectory, state.robot, state.cell,
+                                       config.export_options, name, context);
+    // All texts exist before the first file is written; a write failure removes them all.
+    const fs::path out = state.request.out;
+    try {
+      for (const auto& set : state.programs) {
+        for (const auto& file : set.files) {
+          io::write_file_atomic(out / "programs" / file.file_name, file.text);
+        }
+      }
+    } catch (...) {
+      clear_programs(out);
+      throw;
+    }
+  }
+
+  Json report(ChainState& state, const fs::path& dir) const override {
+    const std::vector<io::ProgramSet>& sets = state.programs;
+    Json summary;
+
+          Json programs = Json::array();
+          for (const auto& set : sets) {
+            Json files = Json::array();
+            for (const auto& file : set.files) {
+              files.push_back("programs/" + file.file_name);
+              if (!dir.empty()) io::write_file_atomic(dir / file.file_name, file.text);
+            }
+            programs.push_back({{"format", set.format}, {"files", files}});
+          }
+          state.report[names::kProgramsSection] = programs;
+          state.report[names::kSafetySection] = {{"safe", state.safety.safe()},
+                              {"problems", state.safety.problems},
+                              {"min_joint_margin_deg", state.safety.min_joint_margin_deg},
+                              {"max_joint_step_deg", state.safety.max_joint_step_deg},
+                              {"max_line_step_deg", state.safety.max_line_step_deg},
+                              {"min_wrist_deg", state.safety.min_wrist_deg},
+                              {"poses_checked", state.safety.poses_checked},
+                              {"body_rays", state.safety.body_rays}};
+          summary = {{names::kProgramsSection, programs},
+                     {names::kSafetySection, state.report[names::kSafetySection]}};
+    return summary;
+  }
+
+  bool save(const ChainState&, Json&, const fs::path&) const override { return false; }
+  void load(const fs::path&, const Json&, ChainState&) const override {
+    throw std::logic_error("export is never loaded from a dump");
+  }
+
+  void show(const ChainState& state, ReportData& page) const override { page.add(state.programs); }
+};
+
+}  // namespace
+
+const Stage& export_stage() {
+  static const ExportStage stage;
+  return stage;
+}
+
+}  // namespace solepath::pipeline
