@@ -80,7 +80,7 @@ void BM_AssimpJoinIdenticalVertices(benchmark::State& state) {
 void BM_ImportStage(benchmark::State& state) {
   const std::string path = stl_file().string();
   solepath::io::ImportOptions options;
-  options.units = "mm";
+  options.units = io::Units::mm;
   for (auto _ : state) {
     const auto imported = solepath::io::import_mesh(path, options);
     benchmark::DoNotOptimize(imported.mesh.get());

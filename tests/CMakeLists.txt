@@ -32,3 +32,6 @@ solepath_test_suite(geometry solepath::geometry)
 solepath_test_suite(io solepath::io)
 solepath_test_suite(pipeline solepath::pipeline)
 solepath_test_suite(golden solepath::pipeline)
+
+# The stage table's own tests (test_stage_table.cpp) reach the pipeline's private headers.
+target_include_directories(pipeline_tests PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/src)

@@ -67,12 +67,20 @@ void SimulateOptions::validate() const {
   for (int j = 0; j < 6; ++j) {
     const double b1 = kd[j] - tau * kp[j];
     if (!(b1 > 0 && kp[j] * b1 > ki[j])) {
-      const std::string at = "[" + std::to_string(j) + "] = ";
-      throw std::invalid_argument("kp" + at + number(kp[j]) + ", ki" + at + number(ki[j]) +
-                                  ", kd" + at + number(kd[j]) + " with filter_n = " +
-                                  number(filter_n) +
-                                  ": the closed loop on the double integrator is unstable "
-                                  "(Routh-Hurwitz)");
+      // Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
+      std::string message;
+      for (const auto& [name, gains] : {std::pair{"kp", &kp}, std::pair{"ki", &ki}, std::pair{"kd", &kd}}) {
+        if (!message.empty()) message += ", ";
+        message += name;
+        message += '[';
+        message += std::to_string(j);
+        message += "] = ";
+        message += number((*gains)[j]);
+      }
+      message += " with filter_n = ";
+      message += number(filter_n);
+      message += ": the closed loop on the double integrator is unstable (Routh-Hurwitz)";
+      throw std::invalid_argument(message);
     }
   }
 }

@@ -13,7 +13,7 @@
 
 namespace {
 
-// SIGINT and SIGTERM (issue 10, Deliver 6): delete what the run has in flight - temporaries, and
+// SIGINT and SIGTERM: delete what the run has in flight - temporaries, and
 // the programs of a run that has not finished - then exit 130 or 143 (128 + the signal, as a
 // shell reports it). Only async-signal-safe calls: unlink, rmdir, write, _exit.
 extern "C" void on_interrupt(int signal_number) {
@@ -130,6 +130,12 @@ int main(int argc, char** argv) {
 
   app.add_subcommand("robots", "list the robot presets with their parameters and limits");
 
+  HelpRequest help;
+  auto* help_cmd = app.add_subcommand("help", "reference: `help config [SECTION]` lists every option");
+  help_cmd->add_option("topic", help.topic, "config")->required();
+  help_cmd->add_option("section", help.section, "a stage, robot, cell or tool (default: all)");
+  help_cmd->add_flag("--markdown", help.markdown, "one section as the Markdown table of docs/");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -150,5 +156,6 @@ int main(int argc, char** argv) {
   if (validate_cmd->parsed()) return validate_job(validate_job_file, validate_overrides);
   if (sample_cmd->parsed()) return make_sample(sample);
   if (ik_cmd->parsed()) return solve_ik_command(ik);
+  if (help_cmd->parsed()) return print_help(help);
   return list_robots();
 }

@@ -227,6 +227,22 @@ int validate_job(const std::string& job, const std::vector<std::string>& overrid
   }
 }
 
+int print_help(const HelpRequest& request) {
+  try {
+    if (request.topic != "config") {
+      throw std::invalid_argument("help: unknown topic '" + request.topic + "' (config)");
+    }
+    if (request.markdown && request.section.empty()) {
+      throw std::invalid_argument("help config --markdown: name a section");
+    }
+    std::cout << (request.markdown ? options_markdown(request.section) : options_help(request.section));
+    return kExitDone;
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return exit_code_for(e);
+  }
+}
+
 int exit_code_for(const std::exception& error) noexcept {
   if (dynamic_cast<const io::FileError*>(&error)) return kExitInputFile;
   if (dynamic_cast<const std::invalid_argument*>(&error)) return kExitUsage;

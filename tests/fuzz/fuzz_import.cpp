@@ -11,11 +11,13 @@ using namespace solepath;
 namespace {
 struct Format {
   const char* extension;
-  const char* reader;
+  io::Reader reader;
 };
-constexpr Format kFormats[] = {{"stl", "native"}, {"ply", "native"}, {"stl", "assimp"},
-                               {"ply", "assimp"}, {"obj", "auto"},   {"off", "auto"},
-                               {"glb", "auto"},   {"3mf", "auto"}};
+using io::Reader;
+constexpr Format kFormats[] = {{"stl", Reader::native},    {"ply", Reader::native},
+                               {"stl", Reader::assimp},    {"ply", Reader::assimp},
+                               {"obj", Reader::automatic}, {"off", Reader::automatic},
+                               {"glb", Reader::automatic}, {"3mf", Reader::automatic}};
 constexpr std::size_t kFormatCount = sizeof kFormats / sizeof kFormats[0];
 }  // namespace
 
@@ -26,7 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                       {reinterpret_cast<const char*>(data) + 1, size - 1});
   io::ImportOptions options;
   options.reader = format.reader;
-  options.units = (data[0] / kFormatCount) % 2 == 0 ? "auto" : "mm";
+  options.units = (data[0] / kFormatCount) % 2 == 0 ? io::Units::automatic : io::Units::mm;
   try {
     const io::ImportedMesh mesh = io::import_mesh(path.string(), options);
     if (mesh.mesh->triangles.empty()) {

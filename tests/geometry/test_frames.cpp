@@ -43,15 +43,15 @@ void expect_right_handed(const ToolPath& tools, const std::string& what) {
 
 TEST(FramesSpin, EveryMethodAndSpinGivesRightHandedOrthonormalFrames) {
   const RimPath path = latitude_circle(90, 0.5);
-  for (const char* method : {"surface", "paper"}) {
-    for (const char* spin : {"tangent", "fixed", "optimal"}) {
+  for (const auto& method : kFramesMethods) {
+    for (const auto& spin : kSpinRules) {
       FramesOptions options;
-      options.method = method;
-      options.spin = spin;
+      options.method = method.value;
+      options.spin = spin.value;
       const ToolPath tools = make_frames(path, SoleFrame{}, options);
       ASSERT_EQ(tools.T_part_tcp.size(), path.points.size());
-      expect_right_handed(tools, std::string(method) + "/" + spin);
-      EXPECT_EQ(tools.spin_free, std::string(spin) == "optimal") << method << "/" << spin;
+      expect_right_handed(tools, std::string(method.name) + "/" + std::string(spin.name));
+      EXPECT_EQ(tools.spin_free, spin.value == SpinRule::optimal) << method.name << "/" << spin.name;
     }
   }
 }
@@ -59,16 +59,16 @@ TEST(FramesSpin, EveryMethodAndSpinGivesRightHandedOrthonormalFrames) {
 TEST(FramesSpin, TangentAndOptimalCarryTheTangentFixedCarriesTheToe) {
   const RimPath path = latitude_circle(72, 0.6);
   FramesOptions options;
-  for (const char* spin : {"tangent", "optimal", "fixed"}) {
+  for (const SpinRule spin : {SpinRule::tangent, SpinRule::optimal, SpinRule::fixed}) {
     options.spin = spin;
     const ToolPath tools = make_frames(path, SoleFrame{}, options);
     for (std::size_t i = 0; i < path.points.size(); ++i) {
       const Eigen::Matrix3d R = tools.T_part_tcp[i].linear();
-      EXPECT_LT((R.col(2) + path.normals[i]).norm(), tol::unit_norm) << spin << " pose " << i;
-      Eigen::Vector3d along = std::string(spin) == "fixed" ? Eigen::Vector3d::UnitX()
+      EXPECT_LT((R.col(2) + path.normals[i]).norm(), tol::unit_norm) << to_string(spin) << " pose " << i;
+      Eigen::Vector3d along = spin == SpinRule::fixed ? Eigen::Vector3d::UnitX()
                                                            : path.tangents[i];
       along = (along - along.dot(path.normals[i]) * path.normals[i]).normalized();
-      EXPECT_LT((R.col(0) - along).norm(), tol::unit_norm) << spin << " pose " << i;
+      EXPECT_LT((R.col(0) - along).norm(), tol::unit_norm) << to_string(spin) << " pose " << i;
       EXPECT_LT((tools.T_part_tcp[i].translation() - path.points[i]).norm(), tol::geometry_mm);
     }
   }
@@ -81,7 +81,7 @@ TEST(FramesSpin, NeighbouringFramesTurnByThePathsTurnOnly) {
   const int n = 120;
   const RimPath path = latitude_circle(n, 0.7);
   FramesOptions options;
-  options.spin = "optimal";
+  options.spin = SpinRule::optimal;
   const ToolPath tools = make_frames(path, SoleFrame{}, options);
   double worst = 0;
   for (int i = 0; i < n; ++i) {
@@ -92,7 +92,7 @@ TEST(FramesSpin, NeighbouringFramesTurnByThePathsTurnOnly) {
   }
   // A fixed spin turns less than the tangent one here: the toe projected onto the tangent plane
   // swings through the normal's change only.
-  options.spin = "fixed";
+  options.spin = SpinRule::fixed;
   const ToolPath fixed = make_frames(path, SoleFrame{}, options);
   for (int i = 0; i < n; ++i) {
     EXPECT_LE(rotation_angle(fixed.T_part_tcp[i].linear(), fixed.T_part_tcp[(i + 1) % n].linear()),
@@ -111,7 +111,7 @@ TEST(FramesSmoothing, ToolAxisIsTheNormalAveragedAlongThePath) {
   const double rho = 200 * std::sin(theta);
   const double expected = std::atan(std::tan(theta) * std::exp(-0.5 * (sigma / rho) * (sigma / rho)));
   FramesOptions options;
-  options.spin = "tangent";
+  options.spin = SpinRule::tangent;
   options.smooth_mm = sigma;
   const ToolPath tools = make_frames(path, SoleFrame{}, options);
   for (std::size_t i = 0; i < tools.T_part_tcp.size(); ++i) {
@@ -123,7 +123,7 @@ TEST(FramesSmoothing, ToolAxisIsTheNormalAveragedAlongThePath) {
   EXPECT_NEAR(tools.max_normal_error_deg, (theta - expected) * 180 / pi, 0.05);
   options.smooth_mm = 0;
   EXPECT_NEAR(make_frames(path, SoleFrame{}, options).max_normal_error_deg, 0, 1e-9);
-  options.method = "paper";
+  options.method = FramesMethod::paper;
   options.smooth_mm = 5;
   EXPECT_THROW(options.validate(), std::invalid_argument);
 }

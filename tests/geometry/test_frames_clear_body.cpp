@@ -57,7 +57,7 @@ TEST(FramesClearBody, LeansOutwardFromAPostUntilTheBodyClearsIt) {
     path.s.push_back(path.length * i / n);
   }
   FramesOptions options;
-  options.spin = "tangent";
+  options.spin = SpinRule::tangent;
   options.body_radius_mm = kBodyRadius;
   options.body_length_mm = kBodyLength;
   options.nozzle_length_mm = kNozzle;

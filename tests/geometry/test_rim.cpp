@@ -146,7 +146,7 @@ TEST_F(RimOnPrism, SurfaceFramesStandOnTheSurface) {
   const Rim rim = extract_rim(*caster, frame, {});
   const RimPath path = resample(rim, *caster, frame, {});
   FramesOptions options;
-  options.spin = "tangent";
+  options.spin = SpinRule::tangent;
   options.standoff_mm = 2;
   const ToolPath tools = make_frames(path, frame, options);
   ASSERT_EQ(tools.T_part_tcp.size(), path.points.size());
@@ -166,7 +166,7 @@ TEST_F(RimOnPrism, LeadAndTiltLeanTheToolAsDocumented) {
   const Rim rim = extract_rim(*caster, frame, {});
   const RimPath path = resample(rim, *caster, frame, {});
   FramesOptions options;
-  options.spin = "tangent";
+  options.spin = SpinRule::tangent;
   options.lead_deg = 10;
   const ToolPath lead = make_frames(path, frame, options);
   const Eigen::Vector3d travel = T_mesh_sole.linear().transpose() * path.tangents[0];
@@ -186,7 +186,7 @@ TEST_F(RimOnPrism, PaperFramesAreRightHandedWithoutFlipsOnAConvexLoop) {
   const Rim rim = extract_rim(*caster, frame, {});
   const RimPath path = resample(rim, *caster, frame, {});
   FramesOptions options;
-  options.method = "paper";
+  options.method = FramesMethod::paper;
   const ToolPath tools = make_frames(path, frame, options);
   EXPECT_EQ(tools.flips, 0);
   EXPECT_EQ(tools.tangent_axis, "y");

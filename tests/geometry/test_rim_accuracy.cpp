@@ -115,7 +115,7 @@ TEST(RimAccuracy, SectionOfAFlatTopSoleGivesTheTrueRim) {
   options.triangles = 100000;
   const SampleSole sole = make_sample_sole(options);
   ExtractRimOptions section;
-  section.method = "section";
+  section.method = RimMethod::section;
   const RimRun run = run_rim(sole.mesh, own_frame(sole.mesh), 4, section);
   EXPECT_EQ(run.rim.method, "section");
   EXPECT_EQ(run.rim.section_loops.size(), 1u) << "one plane, one loop";
@@ -172,7 +172,7 @@ TEST(RimAccuracy, StartRulesPickTheirSideAndTravelCounterClockwise) {
   const RayCaster caster(std::make_shared<const TriMesh>(sole.mesh));
   const Rim rim = extract_rim(caster, frame, {});
   Eigen::AlignedBox3d box = bounding_box(sole.mesh);
-  auto start_of = [&](const char* rule) {
+  auto start_of = [&](StartRule rule) {
     ResampleOptions o;
     o.start = rule;
     const RimPath path = resample(rim, caster, frame, o);
@@ -183,13 +183,13 @@ TEST(RimAccuracy, StartRulesPickTheirSideAndTravelCounterClockwise) {
       const auto& b = path.points[(k + 1) % path.points.size()];
       twice_area += a.x() * b.y() - b.x() * a.y();
     }
-    EXPECT_GT(twice_area, 0) << rule;
+    EXPECT_GT(twice_area, 0) << to_string(rule);
     return path.points.front();
   };
-  const Eigen::Vector3d heel = start_of("heel"), toe = start_of("toe");
+  const Eigen::Vector3d heel = start_of(StartRule::heel), toe = start_of(StartRule::toe);
   EXPECT_NEAR(heel.x(), box.min().x() + options.inset_mm, 0.05);
   EXPECT_NEAR(toe.x(), box.max().x() - options.inset_mm, 0.05);
-  const Eigen::Vector3d medial = start_of("medial"), lateral = start_of("lateral");
+  const Eigen::Vector3d medial = start_of(StartRule::medial), lateral = start_of(StartRule::lateral);
   EXPECT_NEAR(medial.x(), box.center().x(), 0.5);
   EXPECT_NEAR(lateral.x(), box.center().x(), 0.5);
   // The arch side comes closer to the centre line.

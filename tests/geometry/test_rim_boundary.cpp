@@ -75,7 +75,7 @@ BoundaryRun run_boundary(const TriMesh& mesh, double inset) {
   const RayCaster caster(std::make_shared<const TriMesh>(mesh));
   const SoleFrame frame;  // the patch is made in the sole frame: z toward the tool, x heel to toe
   ExtractRimOptions options;
-  options.method = "boundary";
+  options.method = RimMethod::boundary;
   options.inset_mm = inset;
   BoundaryRun run;
   run.rim = extract_rim(caster, frame, options);

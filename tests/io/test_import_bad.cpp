@@ -200,7 +200,7 @@ TEST(ImportFuzz, TruncationsAndCorruptionsEndInFileErrorOrMesh) {
   std::mt19937 random(11);
   int meshes = 0, errors = 0;
   ImportOptions options;
-  options.units = "mm";
+  options.units = Units::mm;
   for (const auto& [name, bytes] : files) {
     std::vector<std::string> variants;
     for (std::size_t cut = 0; cut < bytes.size(); cut += bytes.size() / 40 + 1) {

@@ -295,9 +295,9 @@ void expect_same_mesh(const TriMesh& expected, const TriMesh& got, double tolera
   EXPECT_LE(worst, tolerance) << what << ": worst corner error at triangle " << worst_face;
 }
 
-ImportedMesh import_with(const std::filesystem::path& file, const std::string& reader) {
+ImportedMesh import_with(const std::filesystem::path& file, Reader reader) {
   ImportOptions options;
-  options.units = "mm";
+  options.units = Units::mm;
   options.reader = reader;
   return import_mesh(file.string(), options);
 }
@@ -313,7 +313,7 @@ TEST_P(EveryFormat, ImportsTheSoleToTheSameWeldedMesh) {
   const auto dir = test::scratch_dir("import_format_" + GetParam().file);
   const auto file = dir / GetParam().file;
   write(file, GetParam().make(sole()));
-  const ImportedMesh imported = import_with(file, "auto");
+  const ImportedMesh imported = import_with(file, Reader::automatic);
   expect_same_mesh(sole(), *imported.mesh, test::tol::import_float32_mm, GetParam().file);
   EXPECT_EQ(imported.checks.parts, 1);
   EXPECT_EQ(imported.checks.holes, 0);
@@ -352,8 +352,8 @@ TEST(Import, NativeReadersEqualAssimp) {
       {"double_be.ply", ply_double_be(sole())}};
   for (const auto& [name, bytes] : files) {
     write(dir / name, bytes);
-    const ImportedMesh native = import_with(dir / name, "native");
-    const ImportedMesh assimp = import_with(dir / name, "assimp");
+    const ImportedMesh native = import_with(dir / name, Reader::native);
+    const ImportedMesh assimp = import_with(dir / name, Reader::assimp);
     EXPECT_EQ(native.reader, "native");
     EXPECT_EQ(assimp.reader, "assimp");
     ASSERT_EQ(native.mesh->triangles, assimp.mesh->triangles) << name;
@@ -376,7 +376,7 @@ TEST(Import, NativeReadersEqualAssimp) {
 TEST(Import, DoublePlyDumpReadsBackExactly) {
   const auto dir = test::scratch_dir("import_dump_roundtrip");
   write(dir / "mesh.ply", ply_mesh(sole()));
-  const ImportedMesh imported = import_with(dir / "mesh.ply", "auto");
+  const ImportedMesh imported = import_with(dir / "mesh.ply", Reader::automatic);
   expect_same_mesh(sole(), *imported.mesh, 0.0, "dump");
 }
 
@@ -384,7 +384,7 @@ TEST(Import, DoublePlyDumpReadsBackExactly) {
 TEST(Import, BinaryStlStartingWithSolid) {
   const auto dir = test::scratch_dir("import_solid_binary");
   write(dir / "solid.stl", stl_binary(sole(), "solid but binary"));
-  const ImportedMesh imported = import_with(dir / "solid.stl", "native");
+  const ImportedMesh imported = import_with(dir / "solid.stl", Reader::native);
   expect_same_mesh(sole(), *imported.mesh, test::tol::import_float32_mm, "solid header");
 }
 

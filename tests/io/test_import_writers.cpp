@@ -66,7 +66,7 @@ TEST(Import, BinaryStlIsWeldedAndReadBack) {
   const geometry::TriMesh prism = test::disk_prism(100, 10, 32);
   write(dir / "prism.stl", stl_binary(prism, "test"));
   ImportOptions options;
-  options.units = "mm";
+  options.units = Units::mm;
   const ImportedMesh imported = import_mesh((dir / "prism.stl").string(), options);
   EXPECT_EQ(imported.mesh->vertices.size(), prism.vertices.size());  // welded, not a soup
   EXPECT_EQ(imported.mesh->triangles.size(), prism.triangles.size());
@@ -116,7 +116,7 @@ TEST(Import, ObjWithTwoObjectsIsMerged) {
         "o a\nv 0 0 0\nv 100 0 0\nv 0 100 0\nv 0 0 100\nf 1 3 2\nf 1 2 4\n"
         "o b\nf 1 4 3\nf 2 3 4\n");
   ImportOptions options;
-  options.units = "mm";
+  options.units = Units::mm;
   const ImportedMesh imported = import_mesh((dir / "two.obj").string(), options);
   EXPECT_EQ(imported.mesh->triangles.size(), 4u);
   EXPECT_EQ(imported.mesh->vertices.size(), 4u);
@@ -131,7 +131,7 @@ TEST(Import, SmallPartsAreDroppedAndCounted) {
         "v 0 0 0\nv 100 0 0\nv 0 100 0\nv 0 0 100\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
         "v 500 0 0\nv 501 0 0\nv 500 1 0\nv 500 0 1\nf 5 7 6\nf 5 6 8\nf 5 8 7\nf 6 7 8\n");
   ImportOptions options;
-  options.units = "mm";
+  options.units = Units::mm;
   const ImportedMesh imported = import_mesh((dir / "debris.obj").string(), options);
   EXPECT_EQ(imported.mesh->triangles.size(), 4u);
   EXPECT_EQ(imported.checks.parts, 2);
@@ -150,7 +150,7 @@ TEST(Import, BadFilesGiveFileErrors) {
   EXPECT_THROW(import_mesh((dir / "garbage.stl").string(), {}), FileError);
   EXPECT_THROW(import_mesh(dir.string(), {}), FileError);
   ImportOptions bad;
-  bad.units = "furlong";
+  bad.units = static_cast<Units>(9);
   EXPECT_THROW(bad.validate(), std::invalid_argument);
 }
 

@@ -512,7 +512,7 @@ TEST(ExportSafety, ThePaperSampleIsSafeWithTheDefaultsAndAGunBody) {
   resample.points = 146;
   const geometry::RimPath path = geometry::resample(rim, caster, frame, resample);
   geometry::FramesOptions frames;
-  frames.spin = "fixed";
+  frames.spin = geometry::SpinRule::fixed;
   const geometry::ToolPath tools = geometry::make_frames(path, frame, frames);
   const auto robot = paper_arm();
   kinematics::Cell cell;

@@ -206,7 +206,7 @@ TEST(RigidBodyPlant, UnitInertiaWithoutGravityIsTheDoubleIntegrator) {
   const Trajectory tr = plan_trajectory(path, robot, Cell{}, TrajectoryOptions{});
   SimulateOptions options;
   const TrackingResult di = simulate_tracking(tr, robot, Cell{}, options);
-  options.plant = "rigid_body";
+  options.plant = Plant::rigid_body;
   const TrackingResult rb = simulate_tracking(tr, robot, Cell{}, options);
   EXPECT_EQ(rb.plant, "rigid_body");
   EXPECT_EQ(rb.step_s, di.step_s);
@@ -226,7 +226,7 @@ TEST(RigidBodyPlant, HoldsItsPoseAndTracksWithFeedForward) {
     still.points.push_back(p);
   }
   SimulateOptions options;
-  options.plant = "rigid_body";
+  options.plant = Plant::rigid_body;
   const TrackingResult held = simulate_tracking(still, robot, Cell{}, options);
   EXPECT_LT(held.max_position_error_mm, 1e-9);
   EXPECT_LT(held.step_s, 0.001);  // light wrist links: substeps

@@ -328,7 +328,7 @@ TEST(SimulateTracking, FeedForwardTracksTheCircleExactly) {
 TEST(SimulateTracking, PlantsAndOptions) {
   const Trajectory tr = one_joint_move(0.1, 1.0);
   SimulateOptions rigid;
-  rigid.plant = "rigid_body";
+  rigid.plant = Plant::rigid_body;
   try {
     simulate_tracking(tr, solepath::test::paper_robot(), Cell{}, rigid);  // no link masses
     FAIL() << "no exception";
@@ -345,8 +345,8 @@ TEST(SimulateTracking, PlantsAndOptions) {
   };
   SimulateOptions o;
   EXPECT_EQ(message(o), "no exception");
-  o.plant = "spring";
-  EXPECT_EQ(message(o).rfind("plant = 'spring'", 0), 0u) << message(o);
+  o.plant = static_cast<Plant>(7);  // not a value of the table (a job file cannot name one)
+  EXPECT_EQ(message(o).rfind("plant = 7: must be double_integrator or rigid_body", 0), 0u) << message(o);
   o = SimulateOptions{};
   o.step_s = 0.002;
   EXPECT_EQ(message(o).rfind("step_s = 0.002", 0), 0u) << message(o);

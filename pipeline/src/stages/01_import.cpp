@@ -12,6 +12,33 @@ using Json = nlohmann::ordered_json;
 namespace fs = std::filesystem;
 using namespace state;
 
+/// The mesh checks' counts, in report.json and in the saved state alike.
+Json checks_json(const io::MeshChecks& c) {
+  return {{"degenerate_faces", c.degenerate_faces}, {"duplicate_faces", c.duplicate_faces},
+          {"parts", c.parts},                       {"dropped_parts", c.dropped_parts},
+          {"flipped_faces", c.flipped_faces},       {"holes", c.holes},
+          {"open_edges", c.open_edges},             {"non_manifold_edges", c.non_manifold_edges}};
+}
+
+io::MeshChecks read_checks(const Json& state, const fs::path& dir) {
+  const auto it = state.find("checks");
+  if (it == state.end() || !it->is_object()) {
+    throw io::FileError((dir / "stage.json").string() + ": state.checks is missing or not a mapping");
+  }
+  io::MeshChecks c;
+  for (auto& [key, field] : {std::pair{"degenerate_faces", &c.degenerate_faces},
+                             std::pair{"duplicate_faces", &c.duplicate_faces},
+                             std::pair{"parts", &c.parts},
+                             std::pair{"dropped_parts", &c.dropped_parts},
+                             std::pair{"flipped_faces", &c.flipped_faces},
+                             std::pair{"holes", &c.holes},
+                             std::pair{"open_edges", &c.open_edges},
+                             std::pair{"non_manifold_edges", &c.non_manifold_edges}}) {
+    *field = static_cast<int>(read<long long>(*it, key, dir));
+  }
+  return c;
+}
+
 class ImportStage final : public Stage {
  public:
   std::string_view name() const override { return names::kImport; }
@@ -24,7 +51,6 @@ class ImportStage final : public Stage {
     Json summary;
 
           const Eigen::AlignedBox3d box = geometry::bounding_box(*m.mesh);
-          const io::MeshChecks& c = m.checks;
           state.report[names::kInputSection] = {{"path", m.path},
                              {"format", m.format},
                              {"kind", m.kind},
@@ -37,15 +63,7 @@ class ImportStage final : public Stage {
                              {"scale_to_mm", m.scale_to_mm},
                              {"bbox_mm", {vec(box.min()), vec(box.max())}},
                              {"sha256", m.sha256},
-                             {"checks",
-                              {{"degenerate_faces", c.degenerate_faces},
-                               {"duplicate_faces", c.duplicate_faces},
-                               {"parts", c.parts},
-                               {"dropped_parts", c.dropped_parts},
-                               {"flipped_faces", c.flipped_faces},
-                               {"holes", c.holes},
-                               {"open_edges", c.open_edges},
-                               {"non_manifold_edges", c.non_manifold_edges}}},
+                             {"checks", checks_json(m.checks)},
                              {"warnings", m.warnings}};
           if (m.kind == "scan") state.report[names::kInputSection]["scan_points_kept"] = m.scan_points_kept;
           summary = state.report[names::kInputSection];
@@ -64,6 +82,12 @@ class ImportStage final : public Stage {
            {"sha256", m.sha256},
            {"removed_triangles", m.removed_triangles},
            {"warnings", m.warnings},
+           {"kind", m.kind},
+           {"reader", m.reader},
+           {"units_reason", m.units_reason},
+           {"faces_in_file", m.faces_in_file},
+           {"scan_points_kept", m.scan_points_kept},
+           {"checks", checks_json(m.checks)},
            {"mesh_file", "mesh.ply"}};
   write_if_missing(dir / "mesh.ply", [&] { return io::ply_mesh(*m.mesh); });
     return true;
@@ -86,6 +110,12 @@ class ImportStage final : public Stage {
   m.sha256 = read<std::string>(state, "sha256", dir);
   m.removed_triangles = static_cast<int>(read<long long>(state, "removed_triangles", dir));
   m.warnings = read<std::vector<std::string>>(state, "warnings", dir);
+  m.kind = read<std::string>(state, "kind", dir);
+  m.reader = read<std::string>(state, "reader", dir);
+  m.units_reason = read<std::string>(state, "units_reason", dir);
+  m.faces_in_file = static_cast<int>(read<long long>(state, "faces_in_file", dir));
+  m.scan_points_kept = static_cast<int>(read<long long>(state, "scan_points_kept", dir));
+  m.checks = read_checks(state, dir);
   }
 
   void show(const ChainState& state, ReportData& page) const override { page.add(state.imported); }

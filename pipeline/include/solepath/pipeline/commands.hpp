@@ -51,6 +51,14 @@ struct BatchRequest {
 int run_batch(const BatchRequest& request);
 int validate_job(const std::string& job, const std::vector<std::string>& overrides);
 
+/// `help config [SECTION] [--markdown]`: the options from the field tables, one per line.
+struct HelpRequest {
+  std::string topic;    ///< "config"
+  std::string section;  ///< empty = every section
+  bool markdown = false;
+};
+int print_help(const HelpRequest& request);
+
 struct SampleRequest {
   std::string shape = "paper";
   int triangles = 20000;
