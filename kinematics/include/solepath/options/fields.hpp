@@ -145,8 +145,14 @@ class Checker {
     }
     for (std::size_t i = 0; i < list.size(); ++i) {
       if (!range.contains(list[i])) {
-        fail(info, "[" + std::to_string(i) + "] = " + format(list[i]) + ": must be " +
-                       range.describe());
+        // Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
+        std::string problem(1, '[');
+        problem += std::to_string(i);
+        problem += "] = ";
+        problem += format(list[i]);
+        problem += ": must be ";
+        problem += range.describe();
+        fail(info, problem);
       }
     }
   }
