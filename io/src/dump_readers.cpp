@@ -99,13 +99,6 @@ CsvTable CsvTable::parse(std::string_view text, const std::string& origin) {
   return table;
 }
 
-bool CsvTable::has_column(const std::string& name) const noexcept {
-  for (const auto& h : header_) {
-    if (h == name) return true;
-  }
-  return false;
-}
-
 std::size_t CsvTable::column(const std::string& name) const {
   for (std::size_t c = 0; c < header_.size(); ++c) {
     if (header_[c] == name) return c;

@@ -163,21 +163,50 @@ class DataCursor {
   }
 };
 
-}  // namespace
+/// The header: how the data is encoded, its elements, and where the data starts.
+struct PlyHeader {
+  Encoding encoding = Encoding::ascii;
+  std::vector<Element> elements;
+  std::size_t data_start = 0;  ///< offset of the first data byte (may be the file's size)
+};
 
-RawMesh read_ply(std::string_view bytes, const std::string& path) {
-  // ---- header
+/// A `property` line's words; `where` starts the message for a bad one ("FILE: PLY header line
+/// N: ").
+Property parse_property(const std::vector<std::string_view>& words, const std::string& where) {
+  auto bad = [&](const std::string& why) { throw FileError(where + why); };
+  Property p;
+  if (words.size() == 5 && words[1] == "list") {
+    const auto count_type = type_from_name(words[2]);
+    const auto item_type = type_from_name(words[3]);
+    if (!count_type || !item_type || !is_integer(*count_type)) bad("bad list types");
+    p.list = true;
+    p.count_type = *count_type;
+    p.type = *item_type;
+    p.name = words[4];
+  } else if (words.size() == 3) {
+    const auto type = type_from_name(words[1]);
+    if (!type) bad("unknown type '" + std::string(words[1]) + "'");
+    p.type = *type;
+    p.name = words[2];
+  } else {
+    bad("expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
+  }
+  return p;
+}
+
+PlyHeader parse_header(std::string_view bytes, const std::string& path) {
   const std::size_t header_end = bytes.find("end_header");
   if (bytes.substr(0, 3) != "ply" || header_end == std::string_view::npos) {
     throw FileError(path + ": not a PLY file (no 'ply' ... 'end_header' header)");
   }
-  std::size_t data_start = bytes.find('\n', header_end);
-  if (data_start == std::string_view::npos) throw FileError(path + ": PLY: no data after the header");
-  ++data_start;
+  PlyHeader header;
+  header.data_start = bytes.find('\n', header_end);
+  if (header.data_start == std::string_view::npos) {
+    throw FileError(path + ": PLY: no data after the header");
+  }
+  ++header.data_start;
 
-  Encoding encoding = Encoding::ascii;
   bool have_format = false;
-  std::vector<Element> elements;
   std::size_t line_start = 0, line_number = 0;
   while (line_start < header_end) {
     ++line_number;
@@ -185,17 +214,16 @@ RawMesh read_ply(std::string_view bytes, const std::string& path) {
     const std::string_view line = bytes.substr(line_start, line_end - line_start);
     line_start = line_end + 1;
     const auto words = split_words(line);
-    auto bad = [&](const std::string& why) {
-      throw FileError(path + ": PLY header line " + std::to_string(line_number) + ": " + why);
-    };
+    const std::string where = path + ": PLY header line " + std::to_string(line_number) + ": ";
+    auto bad = [&](const std::string& why) { throw FileError(where + why); };
     if (words.empty() || words[0] == "comment" || words[0] == "obj_info" || words[0] == "ply") {
       continue;
     }
     if (words[0] == "format") {
       if (words.size() < 2) bad("format without a name");
-      if (words[1] == "ascii") encoding = Encoding::ascii;
-      else if (words[1] == "binary_little_endian") encoding = Encoding::little;
-      else if (words[1] == "binary_big_endian") encoding = Encoding::big;
+      if (words[1] == "ascii") header.encoding = Encoding::ascii;
+      else if (words[1] == "binary_little_endian") header.encoding = Encoding::little;
+      else if (words[1] == "binary_big_endian") header.encoding = Encoding::big;
       else bad("unknown format '" + std::string(words[1]) + "'");
       have_format = true;
     } else if (words[0] == "element") {
@@ -206,153 +234,183 @@ RawMesh read_ply(std::string_view bytes, const std::string& path) {
       if (ec != std::errc() || end != words[2].data() + words[2].size()) {
         bad("element count '" + std::string(words[2]) + "' is not a count");
       }
-      elements.push_back(std::move(e));
+      header.elements.push_back(std::move(e));
     } else if (words[0] == "property") {
-      if (elements.empty()) bad("a property before any element");
-      Property p;
-      if (words.size() == 5 && words[1] == "list") {
-        const auto count_type = type_from_name(words[2]);
-        const auto item_type = type_from_name(words[3]);
-        if (!count_type || !item_type || !is_integer(*count_type)) bad("bad list types");
-        p.list = true;
-        p.count_type = *count_type;
-        p.type = *item_type;
-        p.name = words[4];
-      } else if (words.size() == 3) {
-        const auto type = type_from_name(words[1]);
-        if (!type) bad("unknown type '" + std::string(words[1]) + "'");
-        p.type = *type;
-        p.name = words[2];
-      } else {
-        bad("expected 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
-      }
-      elements.back().properties.push_back(std::move(p));
+      if (header.elements.empty()) bad("a property before any element");
+      header.elements.back().properties.push_back(parse_property(words, where));
     } else {
       bad("unknown keyword '" + std::string(words[0].substr(0, 32)) + "'");
     }
   }
   if (!have_format) throw FileError(path + ": PLY header has no 'format' line");
+  return header;
+}
 
-  // ---- which properties we use
-  const Element* vertex_element = nullptr;
-  const Element* face_element = nullptr;
+/// The elements and properties a mesh is made of.
+struct MeshLayout {
+  const Element* vertex = nullptr;
+  const Element* face = nullptr;     ///< null for a point set
+  int xyz[3] = {-1, -1, -1};         ///< indices of the vertex's x, y, z properties
+  int index_list = -1;               ///< index of the face's vertex_indices list
+};
+
+MeshLayout find_layout(const std::vector<Element>& elements, const std::string& path) {
+  MeshLayout layout;
   for (const auto& e : elements) {
-    if (e.name == "vertex" && !vertex_element) vertex_element = &e;
-    if (e.name == "face" && !face_element) face_element = &e;
+    if (e.name == "vertex" && !layout.vertex) layout.vertex = &e;
+    if (e.name == "face" && !layout.face) layout.face = &e;
   }
-  if (!vertex_element) throw FileError(path + ": PLY without a vertex element");
-  int xyz[3] = {-1, -1, -1};
-  for (std::size_t i = 0; i < vertex_element->properties.size(); ++i) {
-    const auto& p = vertex_element->properties[i];
+  if (!layout.vertex) throw FileError(path + ": PLY without a vertex element");
+  for (std::size_t i = 0; i < layout.vertex->properties.size(); ++i) {
+    const auto& p = layout.vertex->properties[i];
     for (int k = 0; k < 3; ++k) {
-      if (!p.list && p.name == std::string(1, static_cast<char>('x' + k))) xyz[k] = static_cast<int>(i);
+      if (!p.list && p.name == std::string(1, static_cast<char>('x' + k))) {
+        layout.xyz[k] = static_cast<int>(i);
+      }
     }
   }
-  if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) {
+  if (layout.xyz[0] < 0 || layout.xyz[1] < 0 || layout.xyz[2] < 0) {
     throw FileError(path + ": PLY vertex element has no x, y, z properties");
   }
-  int index_list = -1;
-  if (face_element) {
-    for (std::size_t i = 0; i < face_element->properties.size(); ++i) {
-      const auto& p = face_element->properties[i];
+  if (layout.face) {
+    for (std::size_t i = 0; i < layout.face->properties.size(); ++i) {
+      const auto& p = layout.face->properties[i];
       if (p.list && (p.name == "vertex_indices" || p.name == "vertex_index")) {
-        index_list = static_cast<int>(i);
+        layout.index_list = static_cast<int>(i);
         break;
       }
     }
-    if (index_list < 0) throw FileError(path + ": PLY face element has no vertex_indices list");
-    if (!is_integer(face_element->properties[index_list].type)) {
+    if (layout.index_list < 0) throw FileError(path + ": PLY face element has no vertex_indices list");
+    if (!is_integer(layout.face->properties[layout.index_list].type)) {
       throw FileError(path + ": PLY vertex_indices are not integers");
     }
   }
+  return layout;
+}
 
-  // ---- the counts must fit in the file before anything is reserved
-  const std::size_t data_bytes = bytes.size() - std::min(bytes.size(), data_start);
-  for (const auto& e : elements) {
+/// The counts must fit in the file before anything is reserved.
+void require_counts_fit(const PlyHeader& header, std::size_t data_bytes, const std::string& path) {
+  for (const auto& e : header.elements) {
     // Binary: the fixed part of every element; text: at least one digit and a separator per value.
-    const std::size_t per_element =
-        encoding == Encoding::ascii ? 2 * std::max<std::size_t>(1, e.properties.size()) : e.min_bytes();
+    const std::size_t per_element = header.encoding == Encoding::ascii
+                                        ? 2 * std::max<std::size_t>(1, e.properties.size())
+                                        : e.min_bytes();
     if (per_element > 0 && e.count > data_bytes / per_element) {
       throw FileError(path + ": PLY declares " + std::to_string(e.count) + " " + e.name +
                       " elements but its " + std::to_string(data_bytes) +
                       " data bytes hold at most " + std::to_string(data_bytes / per_element));
     }
   }
+}
 
-  // ---- data
-  RawMesh raw;
-  DataCursor cursor(bytes.substr(std::min(bytes.size(), data_start)), encoding, path);
-  const bool point_set = !face_element || face_element->count == 0;
-  std::vector<std::int32_t> remap;
-  Welder welder(point_set ? 0 : static_cast<std::size_t>(vertex_element->count));
-  std::size_t short_faces = 0;
-  for (const auto& e : elements) {
-    // An element without properties has no data, however large its count (a loop over 2^64
-    // empty elements would never end).
-    if (e.properties.empty()) continue;
-    const bool is_vertex = &e == vertex_element, is_face = &e == face_element;
-    if (is_vertex) {
-      if (e.count > 0x7FFFFFFEu) throw FileError(path + ": PLY has more than 2^31 vertices");
-      if (point_set) raw.points.reserve(e.count);
-      else remap.reserve(e.count);
+/// Reads the data section into a mesh (or a point set), element by element.
+class DataReader {
+ public:
+  DataReader(std::string_view data, const PlyHeader& header, const MeshLayout& layout,
+             const std::string& path)
+      : cursor_(data, header.encoding, path), header_(header), layout_(layout), path_(path),
+        point_set_(!layout.face || layout.face->count == 0),
+        welder_(point_set_ ? 0 : static_cast<std::size_t>(layout.vertex->count)) {}
+
+  RawMesh read() {
+    for (const auto& e : header_.elements) {
+      // An element without properties has no data, however large its count (a loop over 2^64
+      // empty elements would never end).
+      if (e.properties.empty()) continue;
+      reserve(e);
+      for (std::uint64_t i = 0; i < e.count; ++i) read_element(e, i);
     }
-    if (is_face) raw.mesh.triangles.reserve(e.count);
-    for (std::uint64_t i = 0; i < e.count; ++i) {
-      cursor.at(e.name, i, e.count);
-      Eigen::Vector3d p = Eigen::Vector3d::Zero();
-      for (std::size_t k = 0; k < e.properties.size(); ++k) {
-        const Property& prop = e.properties[k];
-        if (!prop.list) {
-          const double v = cursor.value(prop.type, e.name.c_str());
-          if (is_vertex) {
-            for (int c = 0; c < 3; ++c) {
-              if (xyz[c] == static_cast<int>(k)) p[c] = v;
-            }
-          }
-          continue;
-        }
-        const double n = cursor.value(prop.count_type, e.name.c_str());
-        if (n < 0) throw FileError(path + ": PLY: a negative list length in " + e.name);
-        // Compared as a double first: an ASCII length such as 1e300 does not fit a size_t.
-        if (n > static_cast<double>(cursor.remaining())) cursor.end_of_file(e.name.c_str());
-        const auto count = static_cast<std::size_t>(n);
-        const bool corners = is_face && static_cast<int>(k) == index_list;
-        std::int32_t first = 0, previous = 0;
-        for (std::size_t j = 0; j < count; ++j) {
-          const double v = cursor.value(prop.type, e.name.c_str());
-          if (!corners) continue;
-          if (v < 0 || v >= static_cast<double>(remap.size())) {
-            // Shortest form of the value (to_chars): an ASCII index may be far outside long long.
-            char shown[32];
-            const auto written = std::to_chars(shown, shown + sizeof shown, v).ptr;
-            throw FileError(path + ": PLY face " + std::to_string(i) + " refers to vertex " +
-                            std::string(shown, written) + " (the file has " +
-                            std::to_string(remap.size()) + ")");
-          }
-          const std::int32_t index = remap[static_cast<std::size_t>(v)];
-          // Polygons become fans (0, j-1, j), as assimp's triangulation does for convex ones.
-          if (j == 0) first = index;
-          else if (j >= 2) raw.mesh.triangles.emplace_back(first, previous, index);
-          previous = index;
-        }
-        if (corners && count < 3) ++short_faces;
+    raw_.faces_in_file = layout_.face ? static_cast<std::size_t>(layout_.face->count) : 0;
+    if (!point_set_) raw_.mesh.vertices = welder_.take_vertices();
+    if (short_faces_ > 0) {
+      raw_.warnings.push_back(std::to_string(short_faces_) + " faces with fewer than 3 corners dropped");
+    }
+    return std::move(raw_);
+  }
+
+ private:
+  DataCursor cursor_;
+  const PlyHeader& header_;
+  const MeshLayout& layout_;
+  const std::string& path_;
+  const bool point_set_;
+  Welder welder_;
+  RawMesh raw_;
+  std::vector<std::int32_t> remap_;  ///< file vertex -> welded vertex
+  std::size_t short_faces_ = 0;
+
+  void reserve(const Element& e) {
+    if (&e == layout_.vertex) {
+      if (e.count > 0x7FFFFFFEu) throw FileError(path_ + ": PLY has more than 2^31 vertices");
+      if (point_set_) raw_.points.reserve(e.count);
+      else remap_.reserve(e.count);
+    }
+    if (&e == layout_.face) raw_.mesh.triangles.reserve(e.count);
+  }
+
+  void read_element(const Element& e, std::uint64_t i) {
+    const bool is_vertex = &e == layout_.vertex, is_face = &e == layout_.face;
+    cursor_.at(e.name, i, e.count);
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < e.properties.size(); ++k) {
+      const Property& prop = e.properties[k];
+      if (prop.list) {
+        read_list(e, i, prop, is_face && static_cast<int>(k) == layout_.index_list);
+        continue;
       }
+      const double v = cursor_.value(prop.type, e.name.c_str());
       if (is_vertex) {
-        if (!p.allFinite()) {
-          throw FileError(path + ": PLY vertex " + std::to_string(i) +
-                          " has a coordinate that is not a finite number");
+        for (int c = 0; c < 3; ++c) {
+          if (layout_.xyz[c] == static_cast<int>(k)) p[c] = v;
         }
-        if (point_set) raw.points.push_back(p);
-        else remap.push_back(welder.add(p));
       }
     }
+    if (!is_vertex) return;
+    if (!p.allFinite()) {
+      throw FileError(path_ + ": PLY vertex " + std::to_string(i) +
+                      " has a coordinate that is not a finite number");
+    }
+    if (point_set_) raw_.points.push_back(p);
+    else remap_.push_back(welder_.add(p));
   }
-  raw.faces_in_file = face_element ? static_cast<std::size_t>(face_element->count) : 0;
-  if (!point_set) raw.mesh.vertices = welder.take_vertices();
-  if (short_faces > 0) {
-    raw.warnings.push_back(std::to_string(short_faces) + " faces with fewer than 3 corners dropped");
+
+  /// A list property; for a face's corners (`corners`), its triangles.
+  void read_list(const Element& e, std::uint64_t i, const Property& prop, bool corners) {
+    const double n = cursor_.value(prop.count_type, e.name.c_str());
+    if (n < 0) throw FileError(path_ + ": PLY: a negative list length in " + e.name);
+    // Compared as a double first: an ASCII length such as 1e300 does not fit a size_t.
+    if (n > static_cast<double>(cursor_.remaining())) cursor_.end_of_file(e.name.c_str());
+    const auto count = static_cast<std::size_t>(n);
+    std::int32_t first = 0, previous = 0;
+    for (std::size_t j = 0; j < count; ++j) {
+      const double v = cursor_.value(prop.type, e.name.c_str());
+      if (!corners) continue;
+      if (v < 0 || v >= static_cast<double>(remap_.size())) {
+        // Shortest form of the value (to_chars): an ASCII index may be far outside long long.
+        char shown[32];
+        const auto written = std::to_chars(shown, shown + sizeof shown, v).ptr;
+        throw FileError(path_ + ": PLY face " + std::to_string(i) + " refers to vertex " +
+                        std::string(shown, written) + " (the file has " +
+                        std::to_string(remap_.size()) + ")");
+      }
+      const std::int32_t index = remap_[static_cast<std::size_t>(v)];
+      // Polygons become fans (0, j-1, j), as assimp's triangulation does for convex ones.
+      if (j == 0) first = index;
+      else if (j >= 2) raw_.mesh.triangles.emplace_back(first, previous, index);
+      previous = index;
+    }
+    if (corners && count < 3) ++short_faces_;
   }
-  return raw;
+};
+
+}  // namespace
+
+RawMesh read_ply(std::string_view bytes, const std::string& path) {
+  const PlyHeader header = parse_header(bytes, path);
+  const MeshLayout layout = find_layout(header.elements, path);
+  const std::size_t data_start = std::min(bytes.size(), header.data_start);
+  require_counts_fit(header, bytes.size() - data_start, path);
+  return DataReader(bytes.substr(data_start), header, layout, path).read();
 }
 
 }  // namespace solepath::io::detail

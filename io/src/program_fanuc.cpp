@@ -95,6 +95,44 @@ std::vector<std::string> frame_remarks(const std::string& label, const Eigen::Is
 
 }  // namespace
 
+std::string FanucConfiguration::text() const {
+  return std::string(1, flip) + " " + up + " " + front + ", " + std::to_string(turn1) + ", " +
+         std::to_string(turn4) + ", " + std::to_string(turn6);
+}
+
+FanucConfiguration fanuc_configuration(const kinematics::Robot& robot, const kinematics::Joints& q) {
+  // FORMATS.md: flip F / no flip N from the sign of J5; elbow up U / down D; wrist centre in
+  // front of T / behind B J1; turn numbers floor((angle + 180 deg) / 360 deg) of J1, J4, J6.
+  // F for J5 < 0 follows the other vendors (KUKA S bit 2, ABB cfx bit 0, both "A5 negative") and
+  // Fanuc programs in the wild: tool pointing down with J4 = 0 (J5 = -90) reads 'F U T'. Up is
+  // the elbow above the line from J2 to the wrist centre, seen facing the wrist centre, so it
+  // mirrors with the shoulder (kinematics::configuration_index uses the same words). Not checked
+  // against the R-30iB operator's manual: flagged in docs/programs.md.
+  auto turn = [](double angle) { return static_cast<int>(std::floor((angle + kPi) / (2 * kPi))); };
+  const ArmGeometry g = arm_geometry(robot, q);
+  FanucConfiguration c;
+  c.flip = g.axis5_negative ? 'F' : 'N';
+  const bool up = g.wrist_behind_axis1 ? g.wrist_behind_lower_arm : !g.wrist_behind_lower_arm;
+  c.up = up ? 'U' : 'D';
+  c.front = g.wrist_behind_axis1 ? 'B' : 'T';
+  c.turn1 = turn(q[0]);
+  c.turn4 = turn(q[3]);
+  c.turn6 = turn(q[5]);
+  return c;
+}
+
+kinematics::Joints fanuc_controller_joints(const kinematics::Robot& robot,
+                                           const kinematics::Joints& q) {
+  // UNVERIFIED (FORMATS.md: "verify the exact rule against the robot's documentation before
+  // relying on it"): a Fanuc controller measures J3 against the horizontal, so with J2 tilted
+  // its J3 reads J3 + J2 of the OPW convention the trajectory uses. The one place this rule
+  // lives; only the joint-represented start position P[1] needs it (Cartesian targets and their
+  // CONFIG do not depend on how J3 is counted).
+  kinematics::Joints c = q;
+  if (robot.vendor == "fanuc") c[2] = q[2] + q[1];
+  return c;
+}
+
 ProgramSet write_fanuc(const ProgramPlan& plan, const kinematics::Robot& robot,
                        const kinematics::Cell& cell, const ExportOptions& options,
                        const ProgramContext& context) {

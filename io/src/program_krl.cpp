@@ -50,6 +50,21 @@ const char* kNoExternalAxes = ",E1 0.0,E2 0.0,E3 0.0,E4 0.0,E5 0.0,E6 0.0}";
 
 }  // namespace
 
+KukaStatusTurn kuka_status_turn(const kinematics::Robot& robot, const kinematics::Joints& q) {
+  // S bit 0: overhead area (wrist behind axis 1); bit 1: A3 >= phi; bit 2: -180 <= A5 < 0 or
+  // A5 >= 180 (KSS 8, "Status"; the same three bits as SINUMERIK STAT, see arm_geometry).
+  // FORMATS.md has bit 2 set for A5 = 0 as well; both sources above put A5 = 0 into bit 2 = 0.
+  // T bit i: axis i+1 negative (KSS 8, "Turn").
+  const ArmGeometry g = arm_geometry(robot, q);
+  KukaStatusTurn st;
+  st.status = (g.wrist_behind_axis1 ? 1 : 0) + (g.wrist_behind_lower_arm ? 0 : 2) +
+              (g.axis5_negative ? 4 : 0);
+  for (int i = 0; i < 6; ++i) {
+    if (q[static_cast<std::size_t>(i)] < 0) st.turn |= 1 << i;
+  }
+  return st;
+}
+
 ProgramSet write_krl(const ProgramPlan& plan, const kinematics::Robot& robot,
                      const kinematics::Cell& cell, const ExportOptions& options,
                      const ProgramContext& context) {

@@ -13,6 +13,7 @@
 
 #include "solepath/kinematics/rotation.hpp"
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -45,6 +46,23 @@ std::string pose_aggregate(const Eigen::Isometry3d& T) {
 }
 
 }  // namespace
+
+AbbConfiguration abb_configuration(const kinematics::Robot& robot, const kinematics::Joints& q) {
+  // ABB RAPID reference, data type confdata: cf1, cf4, cf6 are the quadrants of axes 1, 4 and 6,
+  // quadrant 0 for 0..90 deg, 1 for 90..180, -1 for -90..0 ("Basic Characteristics RAPID",
+  // confdata); cfx 0..7 for serial-link robots = 4 x (wrist centre behind axis 1)
+  // + 2 x (wrist centre behind the lower arm) + (axis 5 negative) (RAPID Instructions, Functions
+  // and Data types, confdata, as FORMATS.md gives it; not checked against a manual here).
+  auto quadrant = [](double angle) { return static_cast<int>(std::floor(angle / (kPi / 2))); };
+  const ArmGeometry g = arm_geometry(robot, q);
+  AbbConfiguration c;
+  c.cf1 = quadrant(q[0]);
+  c.cf4 = quadrant(q[3]);
+  c.cf6 = quadrant(q[5]);
+  c.cfx = (g.wrist_behind_axis1 ? 4 : 0) + (g.wrist_behind_lower_arm ? 2 : 0) +
+          (g.axis5_negative ? 1 : 0);
+  return c;
+}
 
 ProgramSet write_rapid(const ProgramPlan& plan, const kinematics::Robot& robot,
                        const kinematics::Cell& cell, const ExportOptions& options,

@@ -1,28 +1,32 @@
-// Safety checks before export (issue 10, Deliver 4; docs/safety.md): the trajectory is checked
-// as the controller will run it - every row, and every straight move between rows followed pose
-// by pose with the inverse kinematics - before any program text exists. Independent of how ik and
-// trajectory made the rows: this is the last look before a real arm moves.
+// The safety gate before export (docs/safety.md), the one place that decides whether the arm can
+// and may run the trajectory: it is checked as the controller will run it - every row, and every
+// straight move between rows followed pose by pose with the inverse kinematics - before any
+// program text exists. Independent of how ik and trajectory made the rows: this is the last look
+// before a real arm moves. make_programs only formats what passed (or what export.force lets by).
+#include "program_writers.hpp"
 #include "solepath/geometry/ray_caster.hpp"
 #include "solepath/geometry/tool_body.hpp"
 #include "solepath/io/programs.hpp"
 #include "solepath/kinematics/rotation.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <map>
-#include <numbers>
 #include <stdexcept>
 
 namespace solepath::io {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kRadToDeg = 180.0 / kPi;
+using detail::kPi;
+using detail::kRadToDeg;
+using detail::row_label;
 constexpr double kDegToRad = kPi / 180.0;
 
-// As make_programs' own reach check (programs.cpp): ten times the printed precision.
+// A row whose FK misses its pose by more than this has joints that do not belong to it: the
+// controller would run another pose, and its configuration data would describe a different arm
+// pose. The IK stage reaches 1e-6 mm; this is ten times the programs' printed precision, far
+// below anything that matters physically.
 constexpr double kReachToleranceMm = 0.01;
 constexpr double kReachToleranceRad = 0.01 * kDegToRad;
 // Following a move ends at the IK solution of the next row's own pose, so it matches that row's
@@ -34,21 +38,12 @@ constexpr double kMinChordMm = 1e-6;
 // square to a flat sole): a surface within this of the end face touches, it does not cut.
 constexpr double kContactToleranceMm = 0.05;
 
-std::string number(double value) {
-  if (!std::isfinite(value)) return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
-  char buffer[64];
-  const auto result =
-      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 6);
-  return std::string(buffer, result.ptr);
-}
+// The name validate() and the problems use for a number.
+std::string number(double value) { return detail::message_number(value); }
 
 std::string degrees(double radians) {
   // Two decimals: the margins involved are degrees, and a message reads better short.
   return number(std::round(radians * kRadToDeg * 100) / 100);
-}
-
-std::string row_label(std::size_t i, kinematics::Segment segment) {
-  return "row " + std::to_string(i) + " (" + kinematics::to_string(segment) + ")";
 }
 
 Eigen::Isometry3d interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double f) {

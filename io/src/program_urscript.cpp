@@ -54,6 +54,10 @@ void add_thread(std::vector<std::string>& lines, const std::string& thread, doub
 
 }  // namespace
 
+bool is_universal_robot(const kinematics::Robot& robot) {
+  return robot.vendor == "ur" || robot.vendor == "universal_robots";
+}
+
 ProgramSet write_urscript(const ProgramPlan& plan, const kinematics::Robot& robot,
                           const kinematics::Cell& cell, const ExportOptions& options,
                           const ProgramContext& context) {

@@ -1,8 +1,13 @@
-// Internal to the robot program writers (programs.cpp and program_*.cpp); not installed.
+// Internal to the robot program writers (programs.cpp, program_plan.cpp, program_*.cpp); not
+// installed.
 //
 // make_programs() first turns the trajectory into a ProgramPlan: every row with its pose in the
-// part frame, its move speed and corner zone, and where the gun switches. All checks happen
-// there, once, so the four writers only format. Units here: mm, rad, s (degrees only in text).
+// part frame, its move speed and corner zone, and where the gun switches. The plan refuses only
+// what no program can express (no rows, a time or pose that is not finite, time running
+// backwards, lead times longer than the motion); whether the arm can and may run the rows is the
+// safety gate's question (program_safety.cpp, called before make_programs), asked once. The four
+// writers only format; each keeps its vendor's configuration data beside it. Units here: mm,
+// rad, s (degrees only in text).
 #pragma once
 
 #include "solepath/io/programs.hpp"
@@ -12,11 +17,15 @@
 #include <Eigen/Geometry>
 
 #include <cstddef>
+#include <numbers>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace solepath::io::detail {
+
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kRadToDeg = 180.0 / kPi;
 
 // ---- number formatting (locale-independent: std::to_chars, never a stream or printf) ----------
 
@@ -28,16 +37,24 @@ std::string degrees(double radians, int decimals);
 /// Printable ASCII only (controllers read Latin-1 or ASCII files; a stray UTF-8 byte or control
 /// character in a comment can stop a load): every other byte becomes '?'.
 std::string ascii_text(std::string_view text);
+/// A number for an error message: six significant digits, "nan", "inf" or "-inf". Never in a
+/// program, where fixed() sets the precision.
+std::string message_number(double value);
+/// "row 4 (process)": how messages name a trajectory row.
+std::string row_label(std::size_t i, kinematics::Segment segment);
 
-// Precisions of issue 7 (Deliver 5): positions 0.001 mm, angles 0.0001 deg, quaternions 1e-8,
-// URScript metres 1e-7 and radians 1e-8.
+// What the programs print, finer than any controller moves: positions 0.001 mm, angles
+// 0.0001 deg, quaternions 1e-8, URScript metres 1e-7 and radians 1e-8.
 inline constexpr int kMmDecimals = 3;
 inline constexpr int kDegDecimals = 4;
 inline constexpr int kQuaternionDecimals = 8;
 inline constexpr int kMetreDecimals = 7;
 inline constexpr int kRadianDecimals = 8;
 
-// ---- the plan every writer formats -----------------------------------------------------------
+/// "X 1.000 Y 2.000 Z 3.000 mm, A 0.0000 B 0.0000 C 0.0000 deg" (Z-Y'-X'' Euler angles).
+std::string pose_text(const Eigen::Isometry3d& T);
+
+// ---- the plan every writer formats (program_plan.cpp) ----------------------------------------
 
 /// One trajectory row = one Cartesian move of every program, in order.
 struct ProgramRow {
@@ -67,21 +84,20 @@ struct ProgramPlan {
   std::vector<ProgramRow> rows;
   std::size_t first_process = 0, last_process = 0;
   GunSwitch gun_on, gun_off;
-  std::vector<std::string> warnings;  ///< safety problems written anyway (export.force)
 };
 
-/// Checks the trajectory and prepares the rows. Throws std::runtime_error for a trajectory that
-/// cannot be written (empty, not finite, time not increasing, no process rows, lead times longer
-/// than the motion before the switch point) and, unless options.force, for joints outside the
-/// robot's limits or joints that do not reach the planned pose.
-ProgramPlan plan_program(const kinematics::Trajectory& trajectory, const kinematics::Robot& robot,
-                         const kinematics::Cell& cell, const ExportOptions& options,
-                         const std::string& name);
+/// Prepares the rows. Throws std::runtime_error, with or without export.force, for a trajectory
+/// no program can express: empty, not finite, time not increasing, no process rows, lead times
+/// longer than the motion before the switch point. Joint limits and reach are not checked here:
+/// they are the safety gate's (require_safe_program), which the caller runs first.
+ProgramPlan plan_program(const kinematics::Trajectory& trajectory, const kinematics::Cell& cell,
+                         const ExportOptions& options, const std::string& name);
 
 /// Header comment lines shared by every writer, without the comment marker. The first names
 /// solepath and its version (golden comparisons ignore that one line); the export.force
-/// warnings and `banner` follow, then the input file and its SHA-256, the config hash, the robot,
-/// the tool and work object (as X Y Z A B C unless the writer prints them its own way), `notes`.
+/// warnings (context.warnings) and `banner` follow, then the input file and its SHA-256, the
+/// config hash, the robot, the tool and work object (as X Y Z A B C unless the writer prints
+/// them its own way), `notes`.
 std::vector<std::string> header_lines(const ProgramPlan& plan, const kinematics::Robot& robot,
                                       const kinematics::Cell& cell, const ProgramContext& context,
                                       std::string_view language,
@@ -89,13 +105,15 @@ std::vector<std::string> header_lines(const ProgramPlan& plan, const kinematics:
                                       const std::vector<std::string>& banner = {},
                                       bool frames_as_abc = true);
 
-/// "X 1.000 Y 2.000 Z 3.000 mm, A 0.0000 B 0.0000 C 0.0000 deg" (Z-Y'-X'' Euler angles).
-std::string pose_text(const Eigen::Isometry3d& T);
+/// Digital output numbers each controller accepts (checked by ExportOptions::validate and again
+/// for the formats make_programs resolves from the robot's vendor).
+struct OutputRange {
+  int lowest = 0, highest = 0;
+};
+OutputRange output_range(std::string_view format);
 
-/// True for a Universal Robots arm (vendor "ur" or "universal_robots").
-bool is_universal_robot(const kinematics::Robot& robot);
-
-// ---- arm configuration from the IK branch (FORMATS.md "Configuration data") ------------------
+// ---- arm configuration from the IK branch (program_arm_geometry.cpp; FORMATS.md
+// "Configuration data") ----------------------------------------------------------------------
 
 /// The three geometric facts every vendor's configuration data encodes.
 struct ArmGeometry {
@@ -109,16 +127,30 @@ ArmGeometry arm_geometry(const kinematics::Robot& robot, const kinematics::Joint
 /// The same facts from a configuration index (kinematics::configuration_index) and the joints.
 ArmGeometry arm_geometry_of_configuration(int index, const kinematics::Joints& q);
 
+// ---- KUKA KRL (program_krl.cpp) --------------------------------------------------------------
+
 struct KukaStatusTurn {
   int status = 0;   ///< S
   int turn = 0;     ///< T
 };
 KukaStatusTurn kuka_status_turn(const kinematics::Robot& robot, const kinematics::Joints& q);
 
+ProgramSet write_krl(const ProgramPlan& plan, const kinematics::Robot& robot,
+                     const kinematics::Cell& cell, const ExportOptions& options,
+                     const ProgramContext& context);
+
+// ---- ABB RAPID (program_rapid.cpp) -----------------------------------------------------------
+
 struct AbbConfiguration {
   int cf1 = 0, cf4 = 0, cf6 = 0, cfx = 0;
 };
 AbbConfiguration abb_configuration(const kinematics::Robot& robot, const kinematics::Joints& q);
+
+ProgramSet write_rapid(const ProgramPlan& plan, const kinematics::Robot& robot,
+                       const kinematics::Cell& cell, const ExportOptions& options,
+                       const ProgramContext& context);
+
+// ---- Fanuc LS (program_fanuc.cpp) ------------------------------------------------------------
 
 struct FanucConfiguration {
   char flip = 'N', up = 'U', front = 'T';
@@ -133,26 +165,18 @@ FanucConfiguration fanuc_configuration(const kinematics::Robot& robot, const kin
 kinematics::Joints fanuc_controller_joints(const kinematics::Robot& robot,
                                            const kinematics::Joints& q);
 
-// ---- the writers ----------------------------------------------------------------------------
-
-ProgramSet write_krl(const ProgramPlan& plan, const kinematics::Robot& robot,
-                     const kinematics::Cell& cell, const ExportOptions& options,
-                     const ProgramContext& context);
-ProgramSet write_rapid(const ProgramPlan& plan, const kinematics::Robot& robot,
-                       const kinematics::Cell& cell, const ExportOptions& options,
-                       const ProgramContext& context);
-ProgramSet write_urscript(const ProgramPlan& plan, const kinematics::Robot& robot,
-                          const kinematics::Cell& cell, const ExportOptions& options,
-                          const ProgramContext& context);
 ProgramSet write_fanuc(const ProgramPlan& plan, const kinematics::Robot& robot,
                        const kinematics::Cell& cell, const ExportOptions& options,
                        const ProgramContext& context);
 
-/// Digital output numbers each controller accepts (checked by ExportOptions::validate and again
-/// for the formats make_programs resolves from the robot's vendor).
-struct OutputRange {
-  int lowest = 0, highest = 0;
-};
-OutputRange output_range(std::string_view format);
+// ---- Universal Robots URScript (program_urscript.cpp) ----------------------------------------
+
+/// True for a Universal Robots controller (vendor "ur" or "universal_robots"): the controller
+/// that runs URScript, whatever the arm's kinematics. URScript has no configuration data.
+bool is_universal_robot(const kinematics::Robot& robot);
+
+ProgramSet write_urscript(const ProgramPlan& plan, const kinematics::Robot& robot,
+                          const kinematics::Cell& cell, const ExportOptions& options,
+                          const ProgramContext& context);
 
 }  // namespace solepath::io::detail

@@ -69,7 +69,7 @@ RawMesh read_stl(std::string_view bytes, const std::string& path);
 /// `points` is filled and `mesh` left empty.
 RawMesh read_ply(std::string_view bytes, const std::string& path);
 
-/// Counts from the mesh checks (issue 3, Deliver 4), for the report and the warnings.
+/// Counts from the mesh checks (check_mesh), for the report and the warnings.
 struct CheckReport {
   std::size_t degenerate = 0;       ///< repeated corners or zero area: dropped
   std::size_t duplicates = 0;       ///< same three vertices as an earlier face: dropped

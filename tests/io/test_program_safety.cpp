@@ -1,4 +1,4 @@
-// Safety checks before export (issue 10, Deliver 4): each check against a trajectory built so the
+// The safety gate before export: each check against a trajectory built so the
 // answer is known - joints chosen and their poses from FK, or poses chosen and their joints from
 // IK - and the tool body against planes where the contact angle or distance follows by hand.
 // Then the paper sample through the real stages, which must pass with the default options.
@@ -6,6 +6,7 @@
 #include "solepath/geometry/sample_sole.hpp"
 #include "solepath/geometry/stages.hpp"
 #include "solepath/io/programs.hpp"
+#include "solepath/io/robot_file.hpp"
 #include "solepath/kinematics/rotation.hpp"
 #include "test_common.hpp"
 
@@ -221,6 +222,28 @@ TEST(ExportSafety, JointsThatMissTheirPoseAreRefused) {
   t.points[7].T_base_tcp.translation().x() += 0.1;
   const SafetyReport r = check(t, robot, cell);
   EXPECT_TRUE(has_problem(r, "row 7 (process): its joints reach 0.1 mm")) << listed(r);
+}
+
+TEST(ExportSafety, AUrArmsRowsOffItsReachAreRefusedLikeAnyArms) {
+  // UR arms are not OPW arms; the gate's reach check uses kinematics::forward_kinematics, which
+  // knows both, so it is made for them too (chosen by the kinematic class, not the vendor).
+  const kinematics::Robot ur = load_robot("ur5e");
+  ASSERT_EQ(ur.kinematic_class, kinematics::KinematicClass::ur);
+  const kinematics::Cell cell;
+  auto t = from_joints(ur, cell, smooth_joints());
+  const SafetyReport clean = check(t, ur, cell);
+  EXPECT_FALSE(has_problem(clean, "reach")) << listed(clean);
+  // Rows 10 to 14 planned 50 mm farther out than their joints take the TCP.
+  for (std::size_t i = 10; i < 15; ++i) t.points[i].T_base_tcp.translation().x() += 50;
+  const SafetyReport r = check(t, ur, cell);
+  EXPECT_TRUE(has_problem(r, "row 10 (process): its joints reach 50 mm")) << listed(r);
+  EXPECT_TRUE(has_problem(r, "(5 places in all)")) << listed(r);
+  try {
+    require_safe_program(t, ur, cell, nullptr, Eigen::Isometry3d::Identity(), {}, false);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no program written"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ExportSafety, WristNearItsSingularityIsRefused) {

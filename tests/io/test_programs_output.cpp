@@ -1039,7 +1039,7 @@ TEST(ProgramHeader, UrScriptForAnotherRobotIsAFormatDemonstration) {
   const auto sets = make_programs(c.trajectory, c.robot, c.cell, all_formats(), "arc", context());
   EXPECT_NE(file_named(sets, "urscript", ".script").text.find("FORMAT DEMONSTRATION"), std::string::npos);
   EXPECT_EQ(file_named(sets, "krl", ".src").text.find("FORMAT DEMONSTRATION"), std::string::npos);
-  // A UR arm's own program says no such thing (the reach check uses the OPW model, so skipped).
+  // A UR controller's own program says no such thing.
   c.robot.vendor = "ur";
   ExportOptions ur_only;
   ur_only.formats = {"urscript"};
@@ -1101,21 +1101,40 @@ std::string runtime_message(const Case& c, const ExportOptions& options) {
   return "";
 }
 
-TEST(ProgramSafety, JointsOutsideLimitsAreRefusedUnlessForced) {
+// Reach and joint limits are the safety gate's (require_safe_program, tested in depth in
+// test_program_safety.cpp); make_programs formats what the gate let through, and a program
+// written with export.force carries the gate's problems as warnings in every header.
+
+std::string gate_message(const Case& c) {
+  try {
+    require_safe_program(c.trajectory, c.robot, c.cell, nullptr, Isometry3d::Identity(), {}, false);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::vector<ProgramSet> forced_programs(const Case& c) {
+  const SafetyReport report =
+      require_safe_program(c.trajectory, c.robot, c.cell, nullptr, Isometry3d::Identity(), {}, true);
+  ProgramContext forced = context();
+  forced.warnings = report.problems;
+  ExportOptions options = all_formats();
+  options.force = true;
+  return make_programs(c.trajectory, c.robot, c.cell, options, "arc", forced);
+}
+
+TEST(ProgramSafety, JointsOutsideLimitsAreRefusedByTheGateUnlessForced) {
   Case c = kuka_case();
-  c.robot.upper[4] = 10 * kDeg;  // every row's A5 is above 10 deg or at least one is
   double max_a5 = -1e9;
   for (const auto& p : c.trajectory.points) max_a5 = std::max(max_a5, p.q[4]);
   c.robot.upper[4] = max_a5 - 1 * kDeg;
-  ExportOptions options = all_formats();
-  const std::string message = runtime_message(c, options);
+  const std::string message = gate_message(c);
   EXPECT_NE(message.find("joint 5"), std::string::npos) << message;
-  EXPECT_NE(message.find("outside its limits"), std::string::npos) << message;
+  EXPECT_NE(message.find("upper limit"), std::string::npos) << message;
   EXPECT_NE(message.find("export.force"), std::string::npos) << message;
 
-  options.force = true;
-  const auto sets = make_programs(c.trajectory, c.robot, c.cell, options, "arc", context());
-  for (const ProgramSet& set : sets) {
+  for (const ProgramSet& set : forced_programs(c)) {
     const std::vector<std::string> lines = lines_of(set.files[0].text);
     // The warning follows the version line, at the top of the comments.
     std::size_t version = lines.size(), warning = lines.size();
@@ -1130,15 +1149,13 @@ TEST(ProgramSafety, JointsOutsideLimitsAreRefusedUnlessForced) {
   }
 }
 
-TEST(ProgramSafety, JointsThatDoNotReachThePoseAreRefused) {
+TEST(ProgramSafety, JointsThatDoNotReachThePoseAreRefusedByTheGate) {
   Case c = kuka_case();
   c.trajectory.points[4].q[1] += 2 * kDeg;
-  const std::string message = runtime_message(c, all_formats());
+  const std::string message = gate_message(c);
   EXPECT_NE(message.find("row 4 (process)"), std::string::npos) << message;
-  EXPECT_NE(message.find("away from the planned pose"), std::string::npos) << message;
-  ExportOptions forced = all_formats();
-  forced.force = true;
-  EXPECT_NO_THROW(make_programs(c.trajectory, c.robot, c.cell, forced, "arc", context()));
+  EXPECT_NE(message.find("away from its pose"), std::string::npos) << message;
+  EXPECT_NO_THROW(forced_programs(c));
 }
 
 TEST(ProgramSafety, UnwritableTrajectoriesThrowEvenWhenForced) {

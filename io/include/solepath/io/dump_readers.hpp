@@ -26,7 +26,6 @@ class CsvTable {
 
   const std::vector<std::string>& header() const noexcept { return header_; }
   std::size_t rows() const noexcept { return cells_.size(); }
-  bool has_column(const std::string& name) const noexcept;
   /// Index of the column; throws FileError when the header has no such column.
   std::size_t column(const std::string& name) const;
 

@@ -56,13 +56,17 @@ struct ProgramContext {
 };
 
 /// The program texts for every requested format (options.formats, or default_formats(robot)).
-/// Throws std::invalid_argument for an unknown format or a name that cannot be an identifier.
+/// Throws std::invalid_argument for an unknown format or a name that cannot be an identifier,
+/// std::runtime_error for a trajectory no program can express (no rows or no process rows, a
+/// time, pose or joint that is not finite, time not increasing, lead times longer than the
+/// motion). It formats; it does not judge whether the arm can and may run the rows (reach, joint
+/// limits, ...): that is require_safe_program's, which the caller runs first.
 std::vector<ProgramSet> make_programs(const kinematics::Trajectory& trajectory,
                                       const kinematics::Robot& robot,
                                       const kinematics::Cell& cell, const ExportOptions& options,
                                       const std::string& name, const ProgramContext& context);
 
-// ---- safety checks before export (issue 10; io/src/program_safety.cpp, docs/safety.md) ------
+// ---- the safety gate before export (io/src/program_safety.cpp, docs/safety.md) --------------
 
 /// What must hold before any program is written. Units: mm and degrees as named; frames: the
 /// workspace box in the robot base frame, the tool body along the TCP's z axis (the approach
