@@ -11,8 +11,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <string>
+
+#include <unistd.h>
 
 namespace solepath::test {
 
@@ -89,6 +92,19 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   std::filesystem::create_directories(dir);
   return dir;
 }
+
+/// Writes `bytes` to `path` as they are (binary), replacing the file.
+inline void write(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+/// `name` made this process's own ("name_PID"), for scratch folders and CLI log names: other
+/// build trees on the same machine run these tests at the same time, in the same temporary
+/// folder, and ctest runs the tests of one binary in parallel processes.
+inline std::string own(const std::string& name) { return name + "_" + std::to_string(::getpid()); }
+
+/// scratch_dir of this process's own: a fresh empty folder no other test process shares.
+inline std::filesystem::path own_dir(const std::string& name) { return scratch_dir(own(name)); }
 
 /// Distance from p to triangle abc (Ericson, Real-Time Collision Detection, 5.1.5).
 inline double point_triangle_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,

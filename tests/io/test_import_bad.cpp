@@ -14,9 +14,7 @@
 namespace solepath::io {
 namespace {
 
-void write(const std::filesystem::path& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
+using test::write;
 
 const geometry::TriMesh& small_sole() {
   static const geometry::TriMesh mesh = [] {

@@ -18,9 +18,7 @@ namespace {
 
 using geometry::TriMesh;
 
-void write(const std::filesystem::path& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
+using test::write;
 
 /// The paper sample at about 4000 triangles: closed, welded, outward, 100-400 mm long.
 const TriMesh& sole() {

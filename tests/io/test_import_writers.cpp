@@ -13,9 +13,7 @@
 namespace solepath::io {
 namespace {
 
-void write(const std::filesystem::path& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
+using test::write;
 
 TEST(Sha256, KnownVectors) {
   // FIPS 180-4 examples and the empty message.

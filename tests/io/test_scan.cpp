@@ -12,17 +12,12 @@
 #include <cstring>
 #include <fstream>
 #include <random>
-#include <unistd.h>
 #include <sstream>
 
 namespace solepath::test {
 namespace {
 
 using Points = std::vector<Eigen::Vector3d>;
-
-void write(const std::filesystem::path& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
 
 struct Scan {
   Points points;
@@ -173,7 +168,7 @@ class ScanImport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     // One folder per process: ctest runs each test of this suite in its own process, in parallel.
-    dir_ = new std::filesystem::path(scratch_dir("scan_import_" + std::to_string(getpid())));
+    dir_ = new std::filesystem::path(own_dir("scan_import"));
     geometry::SampleOptions options;
     options.triangles = 20000;
     sole_ = new geometry::SampleSole(geometry::make_sample_sole(options));

@@ -23,19 +23,30 @@ inline std::string read_file(const std::filesystem::path& path) {
   return s.str();
 }
 
-/// `args` is appended to the executable's path as shell text; run from the source folder.
-inline CliResult run_cli(const std::string& args, const std::string& name) {
+/// A shell command run from the source folder, its stdout and stderr kept in
+/// solepath_tests/cli/NAME.out and NAME.err (for a look after a failure) and returned.
+inline CliResult run_shell(const std::string& command, const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "solepath_tests" / "cli";
   std::filesystem::create_directories(dir);
   const auto out = dir / (name + ".out"), err = dir / (name + ".err");
-  const std::string command = "cd '" + source_dir().string() + "' && '" + SOLEPATH_BINARY + "' " +
-                              args + " > '" + out.string() + "' 2> '" + err.string() + "'";
-  const int status = std::system(command.c_str());
+  const std::string line = "cd '" + source_dir().string() + "' && " + command + " > '" +
+                           out.string() + "' 2> '" + err.string() + "'";
+  const int status = std::system(line.c_str());
   CliResult result;
   result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   result.out = read_file(out);
   result.err = read_file(err);
   return result;
+}
+
+/// The solepath executable with `args` (shell text), run from the source folder.
+inline CliResult run_cli(const std::string& args, const std::string& name) {
+  return run_shell("'" + std::string(SOLEPATH_BINARY) + "' " + args, name);
+}
+
+/// run_cli with this process's own log names (own(name)).
+inline CliResult cli(const std::string& args, const std::string& name) {
+  return run_cli(args, own(name));
 }
 
 inline int count_lines(const std::string& text) {

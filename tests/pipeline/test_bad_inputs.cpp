@@ -26,19 +26,9 @@ namespace fs = std::filesystem;
 /// limit one that allocates without bound, so a regression shows as a failure, not as a stuck
 /// test suite or a machine out of memory.
 CliResult run_limited(const std::string& args, const std::string& name, int seconds = 60) {
-  const auto dir = fs::temp_directory_path() / "solepath_tests" / "cli";
-  fs::create_directories(dir);
-  const auto out = dir / (name + ".out"), err = dir / (name + ".err");
-  const std::string command = "cd '" + source_dir().string() + "' && (" + kMemoryLimit +
-                              "exec timeout -k 5 " + std::to_string(seconds) + " '" +
-                              SOLEPATH_BINARY + "' " + args + ") > '" + out.string() + "' 2> '" +
-                              err.string() + "'";
-  const int status = std::system(command.c_str());
-  CliResult result;
-  result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = read_file(out);
-  result.err = read_file(err);
-  return result;
+  return run_shell("(" + std::string(kMemoryLimit) + "exec timeout -k 5 " +
+                       std::to_string(seconds) + " '" + SOLEPATH_BINARY + "' " + args + ")",
+                   name);
 }
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -108,10 +98,6 @@ void expect_safe_failure(const Case& c, const fs::path& out) {
   EXPECT_TRUE(!fs::exists(out / "programs", ec) || fs::is_empty(out / "programs", ec))
       << "files left in " << (out / "programs");
   EXPECT_TRUE(temporaries_under(out).empty()) << temporaries_under(out).front();
-}
-
-void write(const fs::path& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
 }
 
 std::string u32(std::uint32_t v) {
@@ -427,31 +413,31 @@ TEST_F(BadInputs, StoredRegressionInputs) {
   EXPECT_GT(count, 0);
 }
 
-/// Cases found while building the corpus whose fix belongs to another module (see
-/// docs/safety.md, "Open findings"); they fail until it lands.
-TEST_F(BadInputs, OpenFindings) {
+/// Job values the configuration refuses before any stage runs: a job path that is a folder, a
+/// spacing or point count that would plan hundreds of millions of points (hours and gigabytes),
+/// and a tool value checked in another section, named by the key the user wrote.
+TEST_F(BadInputs, JobFolderHugePathsAndCopiedToolKeysAreRefusedUpFront) {
   write(dir / "job.yaml", kJob);
   write(dir / "sole.stl", io::stl_binary(sample_mesh(0, 2000), "corpus sole"));
   const std::string base =
       "run '" + (dir / "sole.stl").string() + "' -c '" + (dir / "job.yaml").string() + "'";
   fs::create_directories(dir / "job_folder.yaml");
   const std::vector<Case> cases = {
-      // pipeline/src/config.cpp read_text opens a folder as an empty job and runs on defaults.
+      // A folder is not a job (not an empty one run on defaults).
       {"job_is_a_folder", "run '" + (dir / "sole.stl").string() + "' -c '" +
                               (dir / "job_folder.yaml").string() + "'",
        3, "config: ", {"job_folder.yaml"}},
-      // No lower bound on resample.spacing_mm (or upper on points): 581 million points are
-      // planned, the run takes hours and gigabytes instead of refusing the value.
+      // resample.spacing_mm has a lower bound and resample.points an upper one.
       {"spacing_absurdly_small", base + " --set resample.spacing_mm=0.000001", 2, "config: ",
        {"resample.spacing_mm"}, 20},
       {"points_absurdly_many", base + " --set resample.spacing_mm=0 --set resample.points=100000000",
        2, "config: ", {"resample.points"}, 20},
-      // The message names frames.standoff_mm, a key the user never wrote (config.cpp copies
-      // tool.standoff_mm into FramesOptions before validating).
+      // tool.standoff_mm is validated as the frames stage's option, but the message names the
+      // key the user wrote.
       {"standoff_named_by_its_key", base + " --set tool.standoff_mm=-1", 2, "config: ",
        {"tool.standoff_mm"}},
   };
-  for (const Case& c : cases) expect_safe_failure(c, scratch_dir("bad_inputs_open_out"));
+  for (const Case& c : cases) expect_safe_failure(c, scratch_dir("bad_inputs_job_values_out"));
 }
 
 }  // namespace

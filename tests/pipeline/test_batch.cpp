@@ -2,8 +2,6 @@
 // code, a failing file that stops nothing, and per-file logs that never interleave.
 #include "pipeline/run_cli.hpp"
 
-#include <unistd.h>
-
 #include "solepath/io/dump_readers.hpp"
 
 #include <nlohmann/json.hpp>
@@ -13,12 +11,6 @@
 
 namespace solepath::test {
 namespace {
-
-/// This process's own scratch folder and CLI log names: other build trees on the same machine
-/// run these tests at the same time, in the same temporary folder.
-std::string own(const std::string& name) { return name + "_" + std::to_string(::getpid()); }
-std::filesystem::path own_dir(const std::string& name) { return scratch_dir(own(name)); }
-CliResult cli(const std::string& args, const std::string& name) { return run_cli(args, own(name)); }
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;

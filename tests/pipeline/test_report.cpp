@@ -4,8 +4,6 @@
 // hand-computed values.
 #include "pipeline/run_cli.hpp"
 
-#include <unistd.h>
-
 #include "../../pipeline/src/report_html.hpp"
 #include "solepath/io/dump_readers.hpp"
 #include "solepath/io/robot_file.hpp"
@@ -16,12 +14,6 @@
 
 namespace solepath::test {
 namespace {
-
-/// This process's own scratch folder and CLI log names: other build trees on the same machine
-/// run these tests at the same time, in the same temporary folder.
-std::string own(const std::string& name) { return name + "_" + std::to_string(::getpid()); }
-std::filesystem::path own_dir(const std::string& name) { return scratch_dir(own(name)); }
-CliResult cli(const std::string& args, const std::string& name) { return run_cli(args, own(name)); }
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;

@@ -5,35 +5,13 @@
 // the checks see what they are meant to see. A missing browser fails the test; it never skips.
 #include "pipeline/run_cli.hpp"
 
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
 
 namespace solepath::test {
 namespace {
 
-/// This process's own scratch folder and CLI log names: other build trees on the same machine
-/// run these tests at the same time, in the same temporary folder.
-std::string own(const std::string& name) { return name + "_" + std::to_string(::getpid()); }
-std::filesystem::path own_dir(const std::string& name) { return scratch_dir(own(name)); }
-CliResult cli(const std::string& args, const std::string& name) { return run_cli(args, own(name)); }
-
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
-
-/// A shell command (not solepath) with its exit code and output, run from the source folder.
-CliResult run_shell(const std::string& command, const std::string& name) {
-  const fs::path dir = own_dir("browser_shell_" + name);
-  const fs::path out = dir / "out.txt", err = dir / "err.txt";
-  const std::string line = "cd '" + source_dir().string() + "' && " + command + " > '" + out.string() + "' 2> '" +
-                           err.string() + "'";
-  const int status = std::system(line.c_str());
-  CliResult result;
-  result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = read_file(out);
-  result.err = read_file(err);
-  return result;
-}
 
 TEST(Browser, ReportOpensOfflineWithEverySectionAndNoError) {
   const fs::path out = own_dir("browser_report");
@@ -67,7 +45,7 @@ TEST(Browser, ReportOpensOfflineWithEverySectionAndNoError) {
           "' --ids " + ids + " '" + (out / "report.html").string() + "=" + screenshot.string() + "' '" +
           (out / "control_bad.html").string() + "=" + (out / "control_bad.png").string() + "' '" +
           (out / "control_csp.html").string() + "=" + (out / "control_csp.png").string() + "'",
-      "browser_check");
+      own("browser_check"));
   // No browser, no driver, no Python: a failure with the reason, not a skip.
   ASSERT_EQ(check.code, 0) << "the browser check did not run (exit " << check.code << "):\n" << check.err;
   const Json pages = Json::parse(read_file(result))["pages"];

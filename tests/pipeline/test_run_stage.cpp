@@ -3,8 +3,6 @@
 // of loaded stages, wrong folders and missing dumps are refused with the documented exit codes.
 #include "pipeline/run_cli.hpp"
 
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -12,12 +10,6 @@
 
 namespace solepath::test {
 namespace {
-
-/// This process's own scratch folder and CLI log names: other build trees on the same machine
-/// run these tests at the same time, in the same temporary folder.
-std::string own(const std::string& name) { return name + "_" + std::to_string(::getpid()); }
-std::filesystem::path own_dir(const std::string& name) { return scratch_dir(own(name)); }
-CliResult cli(const std::string& args, const std::string& name) { return run_cli(args, own(name)); }
 
 namespace fs = std::filesystem;
 using Json = nlohmann::json;

@@ -55,7 +55,7 @@ std::string trajectory_csv(const kinematics::Trajectory& trajectory);
 /// remove_unfinished_outputs(), and so is `path` itself when it lies in the guarded folder.
 void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
 
-// ---- interrupted runs (issue 10) -------------------------------------------------------------
+// ---- interrupted runs ------------------------------------------------------------------------
 // A run stopped by SIGINT or SIGTERM must leave no temporary and no partial program. The
 // signal handler (pipeline/src/main.cpp) can only reach process-wide, preallocated data, so
 // write_file_atomic records what it has in flight in a fixed table (the one piece of global
