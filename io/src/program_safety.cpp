@@ -25,8 +25,8 @@ constexpr double kDegToRad = kPi / 180.0;
 
 // A row whose FK misses its pose by more than this has joints that do not belong to it: the
 // controller would run another pose, and its configuration data would describe a different arm
-// pose. The IK stage reaches 1e-6 mm; this is ten times the programs' printed precision, far
-// below anything that matters physically.
+// pose. The IK stage reaches 1e-6 mm; 0.01 mm is ten times the programs' printed precision, and
+// 0.01 deg as fine in angle, far below anything that matters physically.
 constexpr double kReachToleranceMm = 0.01;
 constexpr double kReachToleranceRad = 0.01 * kDegToRad;
 // Following a move ends at the IK solution of the next row's own pose, so it matches that row's

@@ -11,7 +11,6 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
