@@ -328,7 +328,8 @@ std::string quoted(const std::string& line) {
 }
 
 /// Rows added or removed, then per column the largest absolute change of a number (and where) or
-/// how many text values changed. Rows compare in order; lines starting with '#' are notes.
+/// how many text values changed; the columns whose changes are all within the golden tolerance in
+/// one line. Rows compare in order; lines starting with '#' are notes.
 std::vector<std::string> summarize_csv(const std::string& expected, const std::string& actual) {
   const auto e_lines = lines_of(expected), a_lines = lines_of(actual);
   if (e_lines.empty() || a_lines.empty()) return {"was " + std::to_string(e_lines.size()) + " lines, now " + std::to_string(a_lines.size())};
@@ -362,19 +363,25 @@ std::vector<std::string> summarize_csv(const std::string& expected, const std::s
   if (e_rows.size() != a_rows.size()) {
     const long long d = static_cast<long long>(a_rows.size()) - static_cast<long long>(e_rows.size());
     out.push_back("rows " + std::to_string(e_rows.size()) + " -> " + std::to_string(a_rows.size()) + " (" +
-                  (d > 0 ? "+" : "") + std::to_string(d) + ")");
+                  (d > 0 ? "+" : "") + std::to_string(d) +
+                  "; rows compare in order, so a row added or removed inside shifts those after it)");
   }
   for (std::size_t n = 0; n < std::max(e_notes.size(), a_notes.size()); ++n) {
     const std::string e = n < e_notes.size() ? e_notes[n] : "", a = n < a_notes.size() ? a_notes[n] : "";
-    if (e != a) out.push_back("note " + quoted(e) + " -> " + quoted(a));
+    if (e == a) continue;
+    if (n >= e_notes.size()) out.push_back("note added: " + quoted(a));
+    else if (n >= a_notes.size()) out.push_back("note removed: " + quoted(e));
+    else out.push_back("note " + quoted(e) + " -> " + quoted(a));
   }
 
+  std::vector<std::string> within;  // columns whose every change is within the golden tolerance
   for (std::size_t ca = 0; ca < a_head.size(); ++ca) {
     const auto at = std::find(e_head.begin(), e_head.end(), a_head[ca]);
     if (at == e_head.end()) continue;
     const std::size_t ce = static_cast<std::size_t>(at - e_head.begin());
     double largest = 0;
     std::size_t largest_line = 0, text_changes = 0;
+    bool beyond = false;
     for (std::size_t r = 0; r < std::min(e_rows.size(), a_rows.size()); ++r) {
       const auto& e = e_rows[r].tokens;
       const auto& a = a_rows[r].tokens;
@@ -385,15 +392,21 @@ std::vector<std::string> summarize_csv(const std::string& expected, const std::s
                          : std::isnan(x) || std::isnan(y) ? INFINITY
                                                           : std::abs(x - y);
         if (d > largest) largest = d, largest_line = a_rows[r].line;
+        beyond |= !numbers_match(x, y);
       } else {
         ++text_changes;
       }
+    }
+    if (largest_line != 0 && !beyond && !text_changes) {
+      within.push_back(a_head[ca]);
+      continue;
     }
     std::string what;
     if (largest_line != 0) what = "largest change " + short_number(largest) + " (line " + std::to_string(largest_line) + ")";
     if (text_changes) what += (what.empty() ? "" : ", ") + std::to_string(text_changes) + " text values changed";
     if (!what.empty()) out.push_back(a_head[ca] + ": " + what);
   }
+  if (!within.empty()) out.push_back("changed within tolerance: " + join(within, ", "));
   if (out.empty()) out.push_back("same values, written differently");
   return out;
 }
@@ -425,7 +438,8 @@ void json_changes(const OrderedJson& e, const OrderedJson& a, const std::string&
   } else if (e.is_array() && a.is_array()) {
     out.push_back(at + ": " + std::to_string(e.size()) + " -> " + std::to_string(a.size()) + " items");
   } else {
-    out.push_back(at + ": " + json_brief(e) + " -> " + json_brief(a));
+    const bool within = e.is_number() && a.is_number() && numbers_match(e.get<double>(), a.get<double>());
+    out.push_back(at + ": " + json_brief(e) + " -> " + json_brief(a) + (within ? " (within tolerance)" : ""));
   }
 }
 
@@ -789,8 +803,10 @@ TEST(GoldenSummary, SaysWhatChanged) {
   EXPECT_EQ(summarize_change("a.csv", "x\n1\n", "x\n1\n"), Lines{});
 
   EXPECT_EQ(summarize_change("a.csv", "t_s,x_mm,name\n0,1,a\n1,2,b\n", "t_s,x_mm,name\n0,1.5,a\n1,2.25,c\n2,3,d\n"),
-            (Lines{"rows 2 -> 3 (+1)",
+            (Lines{"rows 2 -> 3 (+1; rows compare in order, so a row added or removed inside shifts those after it)",
                    "x_mm: largest change 0.5 (line 2)", "name: 1 text values changed"}));
+  EXPECT_EQ(summarize_change("a.csv", "a,b,c\n1,2,3\n", "a,b,c\n1.5,2.0000000000001,3.0000000000001\n"),
+            (Lines{"a: largest change 0.5 (line 2)", "changed within tolerance: b, c"}));
   EXPECT_EQ(summarize_change("a.csv", "a,b\n1,2\n3,4\n", "a,c\n1,2\n3,4\n"),
             (Lines{"columns removed: b", "columns added: c"}));
   EXPECT_EQ(summarize_change("a.csv", "a\n1\n2\n", "a\n1.0\n2\n"), Lines{"same values, written differently"});
@@ -801,6 +817,8 @@ TEST(GoldenSummary, SaysWhatChanged) {
                              R"({"rim": {"length_mm": 582, "method": "outline"}, "w": [1, 2, 3], "s": [2], "n": {"k": 1}})"),
             (Lines{"rim.length_mm: 581.9 -> 582", "w: 2 -> 3 items", "s[0]: 1 -> 2", "n: added ({1 keys})"}));
   EXPECT_EQ(summarize_change("s.json", R"({"a": {"b": 1}})", R"({})"), Lines{"a: removed (was {1 keys})"});
+  EXPECT_EQ(summarize_change("s.json", R"({"e": 1e-13, "t": "x"})", R"({"e": 3e-13, "t": 1})"),
+            (Lines{"e: 1e-13 -> 3e-13 (within tolerance)", "t: \"x\" -> 1"}));
 
   const std::vector<Eigen::Vector3d> points{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}},
       normals{{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
@@ -829,7 +847,7 @@ TEST(GoldenSummary, ListsChangedAddedRemovedAndCountsTheUnchanged) {
   write_text(after / "p.src", "LIN P2\n");
   EXPECT_EQ(update_summary(before, after),
             "  debug/x.csv (within tolerance)\n"
-            "    a: largest change 1e-10 (line 2)\n"
+            "    changed within tolerance: a\n"
             "  gone.json: removed\n"
             "  new.json: added\n"
             "  p.src (beyond tolerance)\n"
