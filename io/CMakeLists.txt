@@ -7,15 +7,12 @@ find_package(ZLIB REQUIRED)  # zip_check.cpp: 3MF archives are checked before as
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 
 # Robot presets are compiled in from kinematics/robots/*.yaml (the one source of truth), so the
-# executable does not depend on where the source tree is.
+# executable does not depend on where the source tree is: robot_preset_texts(), keyed by file stem.
+include(${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake)
 file(GLOB ROBOT_PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/kinematics/robots/*.yaml)
 set(ROBOT_PRESETS_CPP ${CMAKE_CURRENT_BINARY_DIR}/robot_presets_data.cpp)
-string(REPLACE ";" "|" ROBOT_PRESET_LIST "${ROBOT_PRESET_FILES}")
-add_custom_command(OUTPUT ${ROBOT_PRESETS_CPP}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${ROBOT_PRESETS_CPP} "-DFILES=${ROBOT_PRESET_LIST}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_presets.cmake
-  DEPENDS ${ROBOT_PRESET_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_presets.cmake
-  COMMENT "Embedding robot presets" VERBATIM)
+solepath_embed_files(OUTPUT ${ROBOT_PRESETS_CPP} NAMESPACE solepath::io::detail
+  FUNCTION robot_preset_texts KEY_STEM FILES ${ROBOT_PRESET_FILES})
 
 add_library(solepath_io STATIC ${IO_SOURCES} ${ROBOT_PRESETS_CPP})
 add_library(solepath::io ALIAS solepath_io)
