@@ -4,7 +4,13 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(REMOVE_ITEM PIPELINE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
-add_library(solepath_pipeline STATIC ${PIPELINE_SOURCES})
+# report.html's script and style sheet, compiled in as they are: report_assets() (report_parts.hpp).
+include(${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake)
+set(REPORT_ASSETS_CPP ${CMAKE_CURRENT_BINARY_DIR}/report_assets_data.cpp)
+solepath_embed_files(OUTPUT ${REPORT_ASSETS_CPP} NAMESPACE solepath::pipeline::report
+  FUNCTION report_assets FILES ${CMAKE_CURRENT_SOURCE_DIR}/assets/report.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/assets/report.css)
+add_library(solepath_pipeline STATIC ${PIPELINE_SOURCES} ${REPORT_ASSETS_CPP})
 add_library(solepath::pipeline ALIAS solepath_pipeline)
 target_include_directories(solepath_pipeline PUBLIC include)
 target_link_libraries(solepath_pipeline PUBLIC solepath::io solepath::geometry solepath::kinematics

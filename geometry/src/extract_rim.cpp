@@ -2,6 +2,7 @@
 #include "cgal_ops.hpp"
 #include "drape.hpp"
 #include "polyline_ops.hpp"
+#include "solepath/geometry/simplify.hpp"
 #include "solepath/geometry/stages.hpp"
 
 #include <algorithm>
@@ -80,8 +81,8 @@ void outline_from_sections(const TriMesh& mesh, const Eigen::Isometry3d& T_sole_
       // Simplified before the union (half the tolerance here, half after it): sections of
       // a fine mesh carry thousands of collinear points that would slow the exact union.
       Polyline2 clean;
-      clean.points = detail::simplify_closed(detail::drop_duplicates_closed(loop.points, 1e-9),
-                                             options.outline_tolerance_mm / 2);
+      clean.points = simplify_polyline(detail::drop_duplicates_closed(loop.points, 1e-9), true,
+                                       options.outline_tolerance_mm / 2);
       if (clean.points.size() >= 3 && std::abs(detail::signed_area(clean.points)) > 0) {
         loops.push_back(std::move(clean));
       }
@@ -187,8 +188,8 @@ Rim extract_rim(const RayCaster& caster, const SoleFrame& frame, const ExtractRi
   } else {
     outline_from_sections(caster.mesh(), T_sole_mesh, z_min, z_top, options, result);
   }
-  result.outline.points = detail::simplify_closed(
-      detail::drop_duplicates_closed(result.outline.points, 1e-6), options.outline_tolerance_mm / 2);
+  result.outline.points = simplify_polyline(
+      detail::drop_duplicates_closed(result.outline.points, 1e-6), true, options.outline_tolerance_mm / 2);
   if (detail::signed_area(result.outline.points) < 0) {
     std::reverse(result.outline.points.begin(), result.outline.points.end());
   }
