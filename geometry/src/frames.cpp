@@ -117,10 +117,11 @@ constexpr double kLeanedDeg = 1;            // a point counts as leaned from thi
 /// checks, which decides whether a point needs one.
 bool body_meets_sole(const RayCaster& sole, const FramesOptions& o, const Eigen::Vector3d& tcp,
                      const Eigen::Vector3d& a, bool with_margin = true) {
-  // 0.05 mm: the nozzle's end may rest on the surface, as in export's check.
+  // The body starts kContactToleranceMm behind the nozzle's end (which may rest on the surface),
+  // and the enlarged body no nearer the TCP than that.
   const BodyCylinder body{o.body_radius_mm + (with_margin ? kBodyMarginMm : 0.0),
-                          with_margin ? std::max(0.05, o.nozzle_length_mm - kNozzleMarginMm)
-                                      : o.nozzle_length_mm + 0.05,
+                          with_margin ? std::max(kContactToleranceMm, o.nozzle_length_mm - kNozzleMarginMm)
+                                      : o.nozzle_length_mm + kContactToleranceMm,
                           o.nozzle_length_mm + o.body_length_mm};
   return body_cut(sole, tcp, a, a.unitOrthogonal(), body, true) >= 0;
 }

@@ -1,4 +1,4 @@
-// The `orient` stage: the sole's own frame from the config or from the mesh (issue 3, Deliver 5).
+// The `orient` stage: the sole's own frame from the config or from the mesh.
 //
 // auto, in three decisions, each with a confidence in 0..1:
 //  1. the up axis: the thinnest principal direction of the surface (area-weighted second moments

@@ -23,7 +23,7 @@ using detail::number;
 // that its true rim at the default 5 mm glue margin (DESIGN.md) has exactly that length.
 constexpr double kPaperRimLength = 581.9;
 constexpr double kPaperInset = 5;
-constexpr double kPaperLengthTolerance = 1e-9;  // mm, on the rim length (the brief asks 1e-6)
+constexpr double kPaperLengthTolerance = 1e-9;  // mm: the rim is 581.9 mm to within this
 
 // The reference outline, drawn for a 270 mm sole (mm). Every outline scales with length / 270.
 constexpr double kReferenceLength = 270;

@@ -132,7 +132,7 @@ TEST_F(RimOnPrism, ResampleIsEqualChordsFromTheHeelCounterClockwise) {
     EXPECT_GT(t.dot(T_sole_mesh.linear() * (path.points[(i + 1) % 146] - path.points[i])), 0);
   }
   // Equal chords (resample solves one chord that closes the loop): on a smooth top to the
-  // bisection's precision, far inside the 1 % the issue asks for.
+  // bisection's precision, far inside a 1 % spread.
   EXPECT_LT((hi - lo) / lo, 1e-6);
   // s: the arc position along the rim, from 0 at the start, increasing, once round. On a circle
   // equal chords are equal arcs, so each step is a 146th of the length.

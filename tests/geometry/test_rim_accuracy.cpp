@@ -1,5 +1,6 @@
-// extract_rim + resample against the analytic rim of procedural soles (issue 4's accuracy
-// targets), also with the file moved and rotated arbitrarily and with its faces' orientation mixed.
+// extract_rim + resample against the analytic rim of procedural soles (the accuracy that
+// docs/stages/extract_rim.md states), also with the file moved and rotated arbitrarily and with
+// its faces' orientation mixed.
 #include "solepath/geometry/sample_sole.hpp"
 #include "solepath/geometry/stages.hpp"
 #include "test_common.hpp"

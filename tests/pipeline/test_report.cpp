@@ -221,6 +221,18 @@ TEST(Report, SmallestMarginIsIksClearance) {
   EXPECT_NE(between(html, "smallest margin", "</div></div>").find(card), std::string::npos) << card;
 }
 
+/// The page's script and style sheet are pipeline/assets/report.js and report.css byte for byte
+/// (embedded at build time by cmake/embed_files.cmake).
+TEST(Report, PageCarriesItsScriptAndStyleSheetAsTheyAre) {
+  const std::string page = pipeline::report_html(pipeline::ReportData{});
+  const std::string script = read_file(source_dir() / "pipeline/assets/report.js");
+  const std::string style = read_file(source_dir() / "pipeline/assets/report.css");
+  ASSERT_FALSE(script.empty());
+  ASSERT_FALSE(style.empty());
+  EXPECT_NE(page.find("<script>\n" + script + "</script>"), std::string::npos);
+  EXPECT_NE(page.find("<style>\n" + style + "</style>"), std::string::npos);
+}
+
 TEST(Report, PageFromPartialDataNeverThrows) {
   pipeline::ReportData empty;
   const std::string page = pipeline::report_html(empty);

@@ -18,7 +18,8 @@ struct Raster {
   int width = 0, height = 0;         ///< cells along u and along v
   double u0 = 0, v0 = 0, cell = 1;   ///< the grid's lower corner and the cell size, mm
   std::vector<std::uint8_t> inside;  ///< #width*#height (row j after row j - 1): 1 where covered
-  std::vector<float> depth;          ///< same shape: the largest w (nearest the viewer), mm
+  std::vector<float> depth;          ///< same shape: the largest w (nearest the viewer), mm,
+                                     ///< where covered (elsewhere any value)
   std::size_t at(int i, int j) const { return static_cast<std::size_t>(j) * width + i; }
   Eigen::Vector2d centre(int i, int j) const { return {u0 + (i + 0.5) * cell, v0 + (j + 0.5) * cell}; }
 };
@@ -28,7 +29,7 @@ struct Raster {
 /// (> 0): cells along the box's longer side. Two empty cells border the box, so every silhouette
 /// loop closes inside the grid. A triangle marks the cells whose centre it covers and those of
 /// its corners (so triangles smaller than a cell leave no holes); a closing by one cell then fills
-/// the pinholes a sparse mesh leaves between cells. Cells never covered have depth -infinity.
+/// the pinholes a sparse mesh leaves between cells (a filled cell takes its nearest neighbour's depth).
 Raster rasterise(const std::vector<Eigen::Vector3d>& uvw, const std::vector<Eigen::Vector3i>& triangles,
                  const Eigen::AlignedBox2d& bounds, int cells_long_side);
 

@@ -7,6 +7,12 @@
 
 namespace solepath::geometry {
 
+/// The contact tolerance, mm: the gun's body starts this far behind the nozzle's end, so a nozzle
+/// resting on the surface (the TCP on it, or nozzle_length_mm = 0 with the tool square to a flat
+/// sole) touches the sole without the body cutting it. Frames' lean test and export's safety
+/// check both start the body's cylinder here.
+inline constexpr double kContactToleranceMm = 0.05;
+
 /// A cylinder on the tool axis, from near_mm to far_mm behind the TCP.
 struct BodyCylinder {
   double radius_mm = 0;
