@@ -3,7 +3,8 @@
 // the path coloured by the robot's limit and singularity margin, the tool axes and the start; an
 // interactive 3D view; plots of joints, joint speeds against their limits, TCP speed and tracking
 // errors; the report.json summary, warnings, stage timings and the effective config.
-// docs/report.md describes the page. Units inside: mm, rad, s (degrees only on the page).
+// docs/report.md describes the page; report_page.cpp, report_views.cpp and report_plots.cpp write
+// it. Units inside: mm, rad, s (degrees only on the page).
 #pragma once
 
 #include "solepath/geometry/types.hpp"
