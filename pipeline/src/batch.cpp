@@ -3,7 +3,9 @@
 // OUT/summary.csv. A file's failure is its own: it is reported and the rest go on. Each file's
 // progress is buffered and printed as one block when the file ends, every line prefixed with the
 // file's name, so the blocks of files running at the same time never interleave.
+#include "exit_code.hpp"
 #include "run_stage.hpp"
+#include "stages/names.hpp"
 
 #include "solepath/io/dump_readers.hpp"
 #include "solepath/io/error.hpp"
@@ -97,12 +99,14 @@ struct FileResult {
 
 /// The first line of the report's "error", or what a file's log ended with.
 std::string error_of(const Json& report) {
-  if (report.contains("error") && report["error"].is_string()) return report["error"].get<std::string>();
+  if (report.contains(names::kErrorKey) && report[names::kErrorKey].is_string()) {
+    return report[names::kErrorKey].get<std::string>();
+  }
   return "";
 }
 
 /// A number from report.json, or nan when the run did not get that far.
-double report_number(const Json& report, const char* section, const char* key) {
+double report_number(const Json& report, std::string_view section, const char* key) {
   if (report.contains(section) && report[section].contains(key) && report[section][key].is_number()) {
     return report[section][key].get<double>();
   }
@@ -118,18 +122,15 @@ int run_batch(const BatchRequest& request) {
   try {
     const JobConfig config = load_job(request.job, overrides);
     io::load_robot(config.robot);
-  } catch (const io::FileError& e) {
+  } catch (const std::exception& e) {
     std::cerr << "config: " << e.what() << "\n";
-    return 3;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "config: " << e.what() << "\n";
-    return 2;
+    return exit_code_for(e);
   }
 
   const std::vector<fs::path> files = find_inputs(request.inputs);
   if (files.empty()) {
     std::cerr << "run-batch: no mesh files in '" << request.inputs << "'\n";
-    return 3;
+    return kExitInputFile;
   }
   const std::vector<std::string> names = folder_names(files);
   const fs::path out = request.out;
@@ -137,7 +138,7 @@ int run_batch(const BatchRequest& request) {
   fs::create_directories(out, ec);
   if (ec) {
     std::cerr << "run-batch: " << out.string() << ": cannot create the output folder\n";
-    return 3;
+    return kExitInputFile;
   }
 
   unsigned threads = request.threads > 0 ? static_cast<unsigned>(request.threads)
@@ -170,7 +171,7 @@ int run_batch(const BatchRequest& request) {
       } catch (const std::exception& e) {
         // run_chain never throws; anything here is about the batch's own files. The file fails,
         // the others go on.
-        if (result.code <= 0) result.code = 4;
+        if (result.code <= 0) result.code = kExitPipeline;
         result.error = e.what();
         log << "run-batch: " << e.what() << "\n";
       }
@@ -202,11 +203,11 @@ int run_batch(const BatchRequest& request) {
     worst = std::max(worst, r.code);
     failed += r.code != 0;
     csv.add(files[i].string()).add(names[i]).add(r.code).add(std::string(r.code == 0 ? "ok" : "failed"));
-    csv.add(report_number(r.report, "path", "points"));
-    csv.add(report_number(r.report, "rim", "length_mm"));
-    csv.add(report_number(r.report, "trajectory", "duration_s"));
-    csv.add(report_number(r.report, "trajectory", "max_joint_speed_ratio"));
-    csv.add(report_number(r.report, "simulation", "max_position_error_mm"));
+    csv.add(report_number(r.report, names::kPathSection, "points"));
+    csv.add(report_number(r.report, names::kRimSection, "length_mm"));
+    csv.add(report_number(r.report, names::kTrajectorySection, "duration_s"));
+    csv.add(report_number(r.report, names::kTrajectorySection, "max_joint_speed_ratio"));
+    csv.add(report_number(r.report, names::kSimulationSection, "max_position_error_mm"));
     csv.add(std::round(r.seconds * 1000) / 1000);
     csv.add(r.error);
     csv.end_row();
@@ -215,7 +216,7 @@ int run_batch(const BatchRequest& request) {
     io::write_file_atomic(out / "summary.csv", csv.text());
   } catch (const io::FileError& e) {
     std::cerr << "run-batch: " << e.what() << "\n";
-    return std::max(worst, 3);
+    return std::max<int>(worst, kExitInputFile);
   }
   std::cerr << "run-batch: " << files.size() - failed << " of " << files.size() << " files done, "
             << failed << " failed; " << (out / "summary.csv").string() << "\n";

@@ -1,4 +1,6 @@
 // The small commands: sample, ik, robots.
+#include "exit_code.hpp"
+
 #include "solepath/geometry/sample_sole.hpp"
 #include "solepath/io/error.hpp"
 #include "solepath/io/robot_file.hpp"
@@ -59,11 +61,11 @@ int make_sample(const SampleRequest& request) {
     options.validate();
   } catch (const std::invalid_argument& e) {
     std::cerr << "sample: " << e.what() << "\n";
-    return 2;
+    return kExitUsage;
   }
   if (request.out.empty()) {
     std::cerr << "sample: -o FILE.stl is required\n";
-    return 2;
+    return kExitUsage;
   }
   try {
     const geometry::SampleSole sole = geometry::make_sample_sole(options);
@@ -81,15 +83,9 @@ int make_sample(const SampleRequest& request) {
               << " triangles, length " << sole.length_mm << " mm, rim " << sole.rim.length
               << " mm at inset " << options.inset_mm << " mm)\n";
     return 0;
-  } catch (const io::FileError& e) {
-    std::cerr << "sample: " << e.what() << "\n";
-    return 3;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "sample: " << e.what() << "\n";
-    return 2;
   } catch (const std::exception& e) {
     std::cerr << "sample: " << e.what() << "\n";
-    return 4;
+    return exit_code_for(e);
   }
 }
 
@@ -177,15 +173,9 @@ int solve_ik_command(const IkRequest& request) {
     }
     std::cout << csv.text();
     return 0;
-  } catch (const io::FileError& e) {
-    std::cerr << "ik: " << e.what() << "\n";
-    return 3;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "ik: " << e.what() << "\n";
-    return 2;
   } catch (const std::exception& e) {
     std::cerr << "ik: " << e.what() << "\n";
-    return 4;
+    return exit_code_for(e);
   }
 }
 
@@ -215,7 +205,7 @@ int list_robots() {
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "robots: " << e.what() << "\n";
-    return 2;
+    return kExitUsage;
   }
 }
 

@@ -453,6 +453,8 @@ TEST(ExportSafety, TheSoleMeshIsPlacedByTheMeshToPartTransform) {
 
 // ---- options and the throwing form ------------------------------------------------------------
 
+// The gate's options come from other sections (derived fields), so their messages name the
+// option a user sets.
 TEST(ExportSafety, OptionsNameTheFieldAndValue) {
   auto message = [](const SafetyOptions& o) {
     try {
@@ -465,13 +467,13 @@ TEST(ExportSafety, OptionsNameTheFieldAndValue) {
   SafetyOptions o;
   EXPECT_EQ(message(o), "(valid)");
   o.joint_margin_deg = -1;
-  EXPECT_EQ(message(o), "joint_margin_deg = -1: must be zero or positive");
+  EXPECT_EQ(message(o), "export.joint_margin_deg = -1: must be at least 0");
   o = {};
   o.max_step_deg = 0;
-  EXPECT_EQ(message(o), "max_step_deg = 0: must be positive and at most 180");
+  EXPECT_EQ(message(o), "ik.max_step_deg = 0: must be above 0 and at most 180");
   o = {};
   o.wrist_margin_deg = 90;
-  EXPECT_EQ(message(o), "wrist_margin_deg = 90: must be 0 or more and below 90");
+  EXPECT_EQ(message(o), "export.wrist_margin_deg = 90: must be at least 0 and below 90");
   o = {};
   o.body_radius_mm = 10;
   EXPECT_EQ(message(o), "body_length_mm = 0: must be positive when body_radius_mm is set");
@@ -480,7 +482,7 @@ TEST(ExportSafety, OptionsNameTheFieldAndValue) {
   EXPECT_EQ(message(o), "line_step_mm = 0: must be positive");
   o = {};
   o.nozzle_length_mm = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(message(o), "nozzle_length_mm = nan: must be zero or positive");
+  EXPECT_EQ(message(o), "tool.nozzle_length_mm = nan: must be at least 0");
   o = {};
   o.workspace_base_mm = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, -1, 1));
   EXPECT_NE(message(o).find("workspace_base_mm = [[0, 0, 0], [1, -1, 1]]: must be finite"),

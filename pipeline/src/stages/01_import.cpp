@@ -14,26 +14,29 @@ using namespace state;
 
 /// The mesh checks' counts, in report.json and in the saved state alike.
 Json checks_json(const io::MeshChecks& c) {
-  return {{"degenerate_faces", c.degenerate_faces}, {"duplicate_faces", c.duplicate_faces},
-          {"parts", c.parts},                       {"dropped_parts", c.dropped_parts},
-          {"flipped_faces", c.flipped_faces},       {"holes", c.holes},
-          {"open_edges", c.open_edges},             {"non_manifold_edges", c.non_manifold_edges}};
+  return {{"degenerate_faces", c.degenerate_faces},
+          {"duplicate_faces", c.duplicate_faces},
+          {"parts", c.parts},
+          {"dropped_parts", c.dropped_parts},
+          {"flipped_faces", c.flipped_faces},
+          {"holes", c.holes},
+          {"open_edges", c.open_edges},
+          {"non_manifold_edges", c.non_manifold_edges}};
 }
 
 io::MeshChecks read_checks(const Json& state, const fs::path& dir) {
   const auto it = state.find("checks");
   if (it == state.end() || !it->is_object()) {
-    throw io::FileError((dir / "stage.json").string() + ": state.checks is missing or not a mapping");
+    throw io::FileError((dir / "stage.json").string() +
+                        ": state.checks is missing or not a mapping");
   }
   io::MeshChecks c;
-  for (auto& [key, field] : {std::pair{"degenerate_faces", &c.degenerate_faces},
-                             std::pair{"duplicate_faces", &c.duplicate_faces},
-                             std::pair{"parts", &c.parts},
-                             std::pair{"dropped_parts", &c.dropped_parts},
-                             std::pair{"flipped_faces", &c.flipped_faces},
-                             std::pair{"holes", &c.holes},
-                             std::pair{"open_edges", &c.open_edges},
-                             std::pair{"non_manifold_edges", &c.non_manifold_edges}}) {
+  for (auto& [key, field] :
+       {std::pair{"degenerate_faces", &c.degenerate_faces},
+        std::pair{"duplicate_faces", &c.duplicate_faces}, std::pair{"parts", &c.parts},
+        std::pair{"dropped_parts", &c.dropped_parts}, std::pair{"flipped_faces", &c.flipped_faces},
+        std::pair{"holes", &c.holes}, std::pair{"open_edges", &c.open_edges},
+        std::pair{"non_manifold_edges", &c.non_manifold_edges}}) {
     *field = static_cast<int>(read<long long>(*it, key, dir));
   }
   return c;
@@ -44,78 +47,81 @@ class ImportStage final : public Stage {
   std::string_view name() const override { return names::kImport; }
   std::vector<std::string_view> sections() const override { return {names::kInputSection}; }
 
-  void run(ChainState& state) const override { state.imported = io::import_mesh(state.request.mesh, state.config.import); }
+  void run(ChainState& state) const override {
+    state.imported = io::import_mesh(state.request.mesh, state.config.import);
+  }
 
   Json report(ChainState& state, const fs::path& dir) const override {
     const io::ImportedMesh& m = state.imported;
     Json summary;
 
-          const Eigen::AlignedBox3d box = geometry::bounding_box(*m.mesh);
-          state.report[names::kInputSection] = {{"path", m.path},
-                             {"format", m.format},
-                             {"kind", m.kind},
-                             {"reader", m.reader},
-                             {"triangles", m.mesh->triangles.size()},
-                             {"vertices", m.mesh->vertices.size()},
-                             {"faces_in_file", m.faces_in_file},
-                             {"units", m.units},
-                             {"units_reason", m.units_reason},
-                             {"scale_to_mm", m.scale_to_mm},
-                             {"bbox_mm", {vec(box.min()), vec(box.max())}},
-                             {"sha256", m.sha256},
-                             {"checks", checks_json(m.checks)},
-                             {"warnings", m.warnings}};
-          if (m.kind == "scan") state.report[names::kInputSection]["scan_points_kept"] = m.scan_points_kept;
-          summary = state.report[names::kInputSection];
-          summary["path"] = fs::path(m.path).filename().string();  // no absolute paths
-          if (!dir.empty()) io::write_file_atomic(dir / "mesh.ply", io::ply_mesh(*m.mesh));
+    const Eigen::AlignedBox3d box = geometry::bounding_box(*m.mesh);
+    state.report[names::kInputSection] = {{"path", m.path},
+                                          {"format", m.format},
+                                          {"kind", m.kind},
+                                          {"reader", m.reader},
+                                          {"triangles", m.mesh->triangles.size()},
+                                          {"vertices", m.mesh->vertices.size()},
+                                          {"faces_in_file", m.faces_in_file},
+                                          {"units", m.units},
+                                          {"units_reason", m.units_reason},
+                                          {"scale_to_mm", m.scale_to_mm},
+                                          {"bbox_mm", {vec(box.min()), vec(box.max())}},
+                                          {"sha256", m.sha256},
+                                          {"checks", checks_json(m.checks)},
+                                          {"warnings", m.warnings}};
+    if (m.kind == "scan")
+      state.report[names::kInputSection]["scan_points_kept"] = m.scan_points_kept;
+    summary = state.report[names::kInputSection];
+    summary["path"] = fs::path(m.path).filename().string();  // no absolute paths
+    if (!dir.empty()) io::write_file_atomic(dir / "mesh.ply", io::ply_mesh(*m.mesh));
     return summary;
   }
 
   bool save(const ChainState& chain, Json& state, const fs::path& dir) const override {
     const io::ImportedMesh& m = chain.imported;
 
-  state = {{"file_name", fs::path(m.path).filename().string()},  // never an absolute path
-           {"format", m.format},
-           {"units", m.units},
-           {"scale_to_mm", number(m.scale_to_mm)},
-           {"sha256", m.sha256},
-           {"removed_triangles", m.removed_triangles},
-           {"warnings", m.warnings},
-           {"kind", m.kind},
-           {"reader", m.reader},
-           {"units_reason", m.units_reason},
-           {"faces_in_file", m.faces_in_file},
-           {"scan_points_kept", m.scan_points_kept},
-           {"checks", checks_json(m.checks)},
-           {"mesh_file", "mesh.ply"}};
-  write_if_missing(dir / "mesh.ply", [&] { return io::ply_mesh(*m.mesh); });
+    state = {{"file_name", fs::path(m.path).filename().string()},  // never an absolute path
+             {"format", m.format},
+             {"units", m.units},
+             {"scale_to_mm", number(m.scale_to_mm)},
+             {"sha256", m.sha256},
+             {"removed_triangles", m.removed_triangles},
+             {"warnings", m.warnings},
+             {"kind", m.kind},
+             {"reader", m.reader},
+             {"units_reason", m.units_reason},
+             {"faces_in_file", m.faces_in_file},
+             {"scan_points_kept", m.scan_points_kept},
+             {"checks", checks_json(m.checks)},
+             {"mesh_file", "mesh.ply"}};
+    write_if_missing(dir / "mesh.ply", [&] { return io::ply_mesh(*m.mesh); });
     return true;
   }
 
   void load(const fs::path& dir, const Json& state, ChainState& chain) const override {
     io::ImportedMesh& m = chain.imported;
 
-  io::PlyData ply = io::read_ply_data(dir / read<std::string>(state, "mesh_file", dir));
-  if (ply.triangles.empty()) throw io::FileError((dir / "mesh.ply").string() + ": no faces");
-  auto mesh = std::make_shared<geometry::TriMesh>();
-  mesh->vertices = std::move(ply.points);
-  mesh->triangles = std::move(ply.triangles);
-  m.mesh = mesh;
-  m.caster = std::make_shared<const geometry::RayCaster>(m.mesh);
-  m.path = read<std::string>(state, "file_name", dir);
-  m.format = read<std::string>(state, "format", dir);
-  m.units = read<std::string>(state, "units", dir);
-  m.scale_to_mm = get_number(state, "scale_to_mm", dir);
-  m.sha256 = read<std::string>(state, "sha256", dir);
-  m.removed_triangles = static_cast<int>(read<long long>(state, "removed_triangles", dir));
-  m.warnings = read<std::vector<std::string>>(state, "warnings", dir);
-  m.kind = read<std::string>(state, "kind", dir);
-  m.reader = read<std::string>(state, "reader", dir);
-  m.units_reason = read<std::string>(state, "units_reason", dir);
-  m.faces_in_file = static_cast<int>(read<long long>(state, "faces_in_file", dir));
-  m.scan_points_kept = static_cast<int>(read<long long>(state, "scan_points_kept", dir));
-  m.checks = read_checks(state, dir);
+    io::PlyData ply = io::read_ply_data(dir / read<std::string>(state, "mesh_file", dir));
+    if (ply.triangles.empty()) throw io::FileError((dir / "mesh.ply").string() + ": no faces");
+    auto mesh = std::make_shared<geometry::TriMesh>();
+    mesh->vertices = std::move(ply.points);
+    mesh->triangles = std::move(ply.triangles);
+    m.mesh = mesh;
+    m.caster = std::make_shared<const geometry::RayCaster>(m.mesh);
+    m.path = read<std::string>(state, "file_name", dir);
+    m.format = read<std::string>(state, "format", dir);
+    m.units = read<std::string>(state, "units", dir);
+    m.scale_to_mm = get_number(state, "scale_to_mm", dir);
+    m.sha256 = read<std::string>(state, "sha256", dir);
+    m.removed_triangles = static_cast<int>(read<long long>(state, "removed_triangles", dir));
+    m.warnings = read<std::vector<std::string>>(state, "warnings", dir);
+    m.kind = read<std::string>(state, "kind", dir);
+    m.reader = read<std::string>(state, "reader", dir);
+    m.units_reason = read<std::string>(state, "units_reason", dir);
+    m.faces_in_file = static_cast<int>(read<long long>(state, "faces_in_file", dir));
+    m.scan_points_kept = static_cast<int>(read<long long>(state, "scan_points_kept", dir));
+    m.checks = read_checks(state, dir);
   }
 
   void show(const ChainState& state, ReportData& page) const override { page.add(state.imported); }

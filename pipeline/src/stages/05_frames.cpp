@@ -3,7 +3,6 @@
 
 #include "saved_state.hpp"
 #include "solepath/io/error.hpp"
-
 #include "solepath/kinematics/rotation.hpp"
 
 namespace solepath::pipeline {
@@ -19,73 +18,77 @@ class FramesStage final : public Stage {
   std::string_view name() const override { return names::kFrames; }
   std::vector<std::string_view> sections() const override { return {names::kFramesSection}; }
 
-  void run(ChainState& state) const override { state.tools = geometry::make_frames(state.path, state.frame, state.config.frames, state.imported.caster.get()); }
+  void run(ChainState& state) const override {
+    state.tools = geometry::make_frames(state.path, state.frame, state.config.frames,
+                                        state.imported.caster.get());
+  }
 
   Json report(ChainState& state, const fs::path& dir) const override {
     const geometry::ToolPath& t = state.tools;
     Json summary;
 
-          state.report[names::kFramesSection] = {{"method", t.method},
-                              {"flips", t.flips},
-                              {"max_normal_error_deg", t.max_normal_error_deg},
-                              {"tangent_axis", t.tangent_axis},
-                              {"spin", geometry::to_string(state.config.frames.spin)},
-                              {"spin_free", t.spin_free},
-                              {"body_leaned_points", t.body_leaned_points},
-                              {"max_body_lean_deg", t.max_body_lean_deg}};
-          summary = state.report[names::kFramesSection];
-          if (dir.empty()) return summary;
-          io::CsvWriter csv({"i", "x_mm", "y_mm", "z_mm", "qw", "qx", "qy", "qz", "xx", "xy", "xz",
-                             "zx", "zy", "zz"});
-          for (std::size_t i = 0; i < t.T_part_tcp.size(); ++i) {
-            const Json pose = pose_json(t.T_part_tcp[i]);
-            csv.add(i);
-            for (const auto& v : pose) csv.add(v.get<double>());
-            csv.add(Eigen::Vector3d(t.T_part_tcp[i].linear().col(0)));
-            csv.add(Eigen::Vector3d(t.T_part_tcp[i].linear().col(2)));
-            csv.end_row();
-          }
-          io::write_file_atomic(dir / "frames_part.csv", csv.text());
+    state.report[names::kFramesSection] = {{"method", t.method},
+                                           {"flips", t.flips},
+                                           {"max_normal_error_deg", t.max_normal_error_deg},
+                                           {"tangent_axis", t.tangent_axis},
+                                           {"spin", geometry::to_string(state.config.frames.spin)},
+                                           {"spin_free", t.spin_free},
+                                           {"body_leaned_points", t.body_leaned_points},
+                                           {"max_body_lean_deg", t.max_body_lean_deg}};
+    summary = state.report[names::kFramesSection];
+    if (dir.empty()) return summary;
+    io::CsvWriter csv(
+        {"i", "x_mm", "y_mm", "z_mm", "qw", "qx", "qy", "qz", "xx", "xy", "xz", "zx", "zy", "zz"});
+    for (std::size_t i = 0; i < t.T_part_tcp.size(); ++i) {
+      const Json pose = pose_json(t.T_part_tcp[i]);
+      csv.add(i);
+      for (const auto& v : pose) csv.add(v.get<double>());
+      csv.add(Eigen::Vector3d(t.T_part_tcp[i].linear().col(0)));
+      csv.add(Eigen::Vector3d(t.T_part_tcp[i].linear().col(2)));
+      csv.end_row();
+    }
+    io::write_file_atomic(dir / "frames_part.csv", csv.text());
     return summary;
   }
 
   bool save(const ChainState& chain, Json& state, const fs::path& dir) const override {
     const geometry::ToolPath& t = chain.tools;
 
-  state = {{"method", t.method},
-           {"tangent_axis", t.tangent_axis},
-           {"spin_free", t.spin_free},
-           {"flips", t.flips},
-           {"max_normal_error_deg", number(t.max_normal_error_deg)},
-           {"body_leaned_points", t.body_leaned_points},
-           {"max_body_lean_deg", number(t.max_body_lean_deg)},
-           {"poses_file", "state_poses.csv"}};
-  std::vector<std::string> header{"i"};
-  for (const auto& name : pose_columns()) header.push_back(name);
-  io::CsvWriter csv(header);
-  for (std::size_t i = 0; i < t.T_part_tcp.size(); ++i) {
-    csv.add(i);
-    add_pose(csv, t.T_part_tcp[i]);
-    csv.end_row();
-  }
-  io::write_file_atomic(dir / "state_poses.csv", csv.text());
+    state = {{"method", t.method},
+             {"tangent_axis", t.tangent_axis},
+             {"spin_free", t.spin_free},
+             {"flips", t.flips},
+             {"max_normal_error_deg", number(t.max_normal_error_deg)},
+             {"body_leaned_points", t.body_leaned_points},
+             {"max_body_lean_deg", number(t.max_body_lean_deg)},
+             {"poses_file", "state_poses.csv"}};
+    std::vector<std::string> header{"i"};
+    for (const auto& name : pose_columns()) header.push_back(name);
+    io::CsvWriter csv(header);
+    for (std::size_t i = 0; i < t.T_part_tcp.size(); ++i) {
+      csv.add(i);
+      add_pose(csv, t.T_part_tcp[i]);
+      csv.end_row();
+    }
+    io::write_file_atomic(dir / "state_poses.csv", csv.text());
     return true;
   }
 
   void load(const fs::path& dir, const Json& state, ChainState& chain) const override {
     geometry::ToolPath& t = chain.tools;
 
-  const fs::path file = dir / read<std::string>(state, "poses_file", dir);
-  const io::CsvTable table = io::read_csv(file);
-  const std::size_t pose = columns_of(table, pose_columns(), file);
-  for (std::size_t r = 0; r < table.rows(); ++r) t.T_part_tcp.push_back(read_pose(table, r, pose));
-  t.method = read<std::string>(state, "method", dir);
-  t.tangent_axis = read<std::string>(state, "tangent_axis", dir);
-  t.spin_free = read<bool>(state, "spin_free", dir);
-  t.flips = static_cast<int>(read<long long>(state, "flips", dir));
-  t.max_normal_error_deg = get_number(state, "max_normal_error_deg", dir);
-  t.body_leaned_points = static_cast<int>(read<long long>(state, "body_leaned_points", dir));
-  t.max_body_lean_deg = get_number(state, "max_body_lean_deg", dir);
+    const fs::path file = dir / read<std::string>(state, "poses_file", dir);
+    const io::CsvTable table = io::read_csv(file);
+    const std::size_t pose = columns_of(table, pose_columns(), file);
+    for (std::size_t r = 0; r < table.rows(); ++r)
+      t.T_part_tcp.push_back(read_pose(table, r, pose));
+    t.method = read<std::string>(state, "method", dir);
+    t.tangent_axis = read<std::string>(state, "tangent_axis", dir);
+    t.spin_free = read<bool>(state, "spin_free", dir);
+    t.flips = static_cast<int>(read<long long>(state, "flips", dir));
+    t.max_normal_error_deg = get_number(state, "max_normal_error_deg", dir);
+    t.body_leaned_points = static_cast<int>(read<long long>(state, "body_leaned_points", dir));
+    t.max_body_lean_deg = get_number(state, "max_body_lean_deg", dir);
   }
 
   void show(const ChainState& state, ReportData& page) const override { page.add(state.tools); }

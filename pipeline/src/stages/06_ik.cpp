@@ -3,7 +3,6 @@
 
 #include "saved_state.hpp"
 #include "solepath/io/error.hpp"
-
 #include "solepath/kinematics/placement.hpp"
 
 #include <algorithm>
@@ -65,7 +64,9 @@ kinematics::JointPath place_and_solve(ChainState& state, kinematics::Spin spin) 
 class IkStage final : public Stage {
  public:
   std::string_view name() const override { return names::kIk; }
-  std::vector<std::string_view> sections() const override { return {names::kRobotSection, names::kCellSection, names::kIkSection}; }
+  std::vector<std::string_view> sections() const override {
+    return {names::kRobotSection, names::kCellSection, names::kIkSection};
+  }
 
   std::vector<std::string_view> inputs() const override { return {"robot", "cell", "tool"}; }
 
@@ -90,98 +91,100 @@ class IkStage final : public Stage {
     const kinematics::JointPath& j = state.joints;
     Json summary;
 
-          state.report[names::kIkSection] = {{"robot", state.robot.name},
-                          {"reachable", j.reachable},
-                          {"unreachable", j.unreachable},
-                          {"branch", j.branch_name},
-                          {"spin", state.tools.spin_free ? "free" : "fixed"},
-                          {"max_fk_error_mm", j.max_fk_error_mm},
-                          {"max_joint_step_deg", j.max_joint_step_deg},
-                          {"min_wrist_angle_deg", j.min_wrist_angle_deg},
-                          {"min_clearance", j.min_clearance},
-                          {"closing_turns", j.closing_turns}};
-          summary = state.report[names::kIkSection];
-          if (dir.empty()) return summary;
-          io::CsvWriter csv({"i", "j1_deg", "j2_deg", "j3_deg", "j4_deg", "j5_deg", "j6_deg",
-                             "spin_deg"});
-          for (std::size_t i = 0; i < j.q.size(); ++i) {
-            csv.add(i);
-            for (double v : j.q[i]) csv.add(v * kDeg);
-            csv.add(i < j.spin.size() ? j.spin[i] * kDeg : 0.0);
-            csv.end_row();
-          }
-          io::write_file_atomic(dir / "joints.csv", csv.text());
+    state.report[names::kIkSection] = {{"robot", state.robot.name},
+                                       {"reachable", j.reachable},
+                                       {"unreachable", j.unreachable},
+                                       {"branch", j.branch_name},
+                                       {"spin", state.tools.spin_free ? "free" : "fixed"},
+                                       {"max_fk_error_mm", j.max_fk_error_mm},
+                                       {"max_joint_step_deg", j.max_joint_step_deg},
+                                       {"min_wrist_angle_deg", j.min_wrist_angle_deg},
+                                       {"min_clearance", j.min_clearance},
+                                       {"closing_turns", j.closing_turns}};
+    summary = state.report[names::kIkSection];
+    if (dir.empty()) return summary;
+    io::CsvWriter csv(
+        {"i", "j1_deg", "j2_deg", "j3_deg", "j4_deg", "j5_deg", "j6_deg", "spin_deg"});
+    for (std::size_t i = 0; i < j.q.size(); ++i) {
+      csv.add(i);
+      for (double v : j.q[i]) csv.add(v * kDeg);
+      csv.add(i < j.spin.size() ? j.spin[i] * kDeg : 0.0);
+      csv.end_row();
+    }
+    io::write_file_atomic(dir / "joints.csv", csv.text());
     return summary;
   }
 
   bool save(const ChainState& chain, Json& state, const fs::path& dir) const override {
     const kinematics::JointPath& j = chain.joints;
 
-  const bool with_poses = j.T_base_tcp.size() == j.q.size();
-  const bool with_spin = j.spin.size() == j.q.size() && !j.q.empty();
-  state = {{"branch", j.branch},
-           {"branch_name", j.branch_name},
-           {"reachable", j.reachable},
-           {"unreachable", j.unreachable},
-           {"max_fk_error_mm", number(j.max_fk_error_mm)},
-           {"max_joint_step_deg", number(j.max_joint_step_deg)},
-           {"min_wrist_angle_deg", number(j.min_wrist_angle_deg)},
-           {"min_clearance", number(j.min_clearance)},
-           {"closing_turns", j.closing_turns},
-           // The cell as ik completed it (cell.part_pose: auto places the sole), for the later stages.
-           {"T_base_part", transform_json(chain.cell.T_base_part)},
-           {"T_flange_tcp", transform_json(chain.cell.T_flange_tcp)},
-           {"joints_file", "state_joints.csv"},
-           {"with_poses", with_poses},
-           {"with_spin", with_spin}};
-  std::vector<std::string> header{"i"};
-  for (const auto& name : joint_columns("")) header.push_back(name);
-  if (with_poses) {
-    for (const auto& name : pose_columns()) header.push_back(name);
-  }
-  if (with_spin) header.push_back("spin_rad");
-  io::CsvWriter csv(header);
-  for (std::size_t i = 0; i < j.q.size(); ++i) {
-    csv.add(i);
-    add_joints(csv, j.q[i]);
-    if (with_poses) add_pose(csv, j.T_base_tcp[i]);
-    if (with_spin) csv.add(j.spin[i]);
-    csv.end_row();
-  }
-  io::write_file_atomic(dir / "state_joints.csv", csv.text());
+    const bool with_poses = j.T_base_tcp.size() == j.q.size();
+    const bool with_spin = j.spin.size() == j.q.size() && !j.q.empty();
+    state = {
+        {"branch", j.branch},
+        {"branch_name", j.branch_name},
+        {"reachable", j.reachable},
+        {"unreachable", j.unreachable},
+        {"max_fk_error_mm", number(j.max_fk_error_mm)},
+        {"max_joint_step_deg", number(j.max_joint_step_deg)},
+        {"min_wrist_angle_deg", number(j.min_wrist_angle_deg)},
+        {"min_clearance", number(j.min_clearance)},
+        {"closing_turns", j.closing_turns},
+        // The cell as ik completed it (cell.part_pose: auto places the sole), for the later stages.
+        {"T_base_part", transform_json(chain.cell.T_base_part)},
+        {"T_flange_tcp", transform_json(chain.cell.T_flange_tcp)},
+        {"joints_file", "state_joints.csv"},
+        {"with_poses", with_poses},
+        {"with_spin", with_spin}};
+    std::vector<std::string> header{"i"};
+    for (const auto& name : joint_columns("")) header.push_back(name);
+    if (with_poses) {
+      for (const auto& name : pose_columns()) header.push_back(name);
+    }
+    if (with_spin) header.push_back("spin_rad");
+    io::CsvWriter csv(header);
+    for (std::size_t i = 0; i < j.q.size(); ++i) {
+      csv.add(i);
+      add_joints(csv, j.q[i]);
+      if (with_poses) add_pose(csv, j.T_base_tcp[i]);
+      if (with_spin) csv.add(j.spin[i]);
+      csv.end_row();
+    }
+    io::write_file_atomic(dir / "state_joints.csv", csv.text());
     return true;
   }
 
   void load(const fs::path& dir, const Json& state, ChainState& chain) const override {
     kinematics::JointPath& j = chain.joints;
 
-  const fs::path file = dir / read<std::string>(state, "joints_file", dir);
-  const io::CsvTable table = io::read_csv(file);
-  const std::size_t q = columns_of(table, joint_columns(""), file);
-  const bool with_poses = read<bool>(state, "with_poses", dir);
-  const std::size_t pose = with_poses ? columns_of(table, pose_columns(), file) : 0;
-  const bool with_spin = read<bool>(state, "with_spin", dir);
-  const std::size_t spin = with_spin ? table.column("spin_rad") : 0;
-  for (std::size_t r = 0; r < table.rows(); ++r) {
-    j.q.push_back(read_joints(table, r, q));
-    if (with_poses) j.T_base_tcp.push_back(read_pose(table, r, pose));
-    if (with_spin) j.spin.push_back(table.number(r, spin));
-  }
-  j.min_clearance = get_number(state, "min_clearance", dir);
-  const auto turns = state.find("closing_turns");
-  if (turns == state.end() || !turns->is_array() || turns->size() != 6) {
-    throw io::FileError((dir / "stage.json").string() + ": state.closing_turns must be six integers");
-  }
-  for (int k = 0; k < 6; ++k) j.closing_turns[k] = (*turns)[k].get<int>();
-  j.branch = static_cast<int>(read<long long>(state, "branch", dir));
-  j.branch_name = read<std::string>(state, "branch_name", dir);
-  j.reachable = static_cast<int>(read<long long>(state, "reachable", dir));
-  j.unreachable = static_cast<int>(read<long long>(state, "unreachable", dir));
-  j.max_fk_error_mm = get_number(state, "max_fk_error_mm", dir);
-  j.max_joint_step_deg = get_number(state, "max_joint_step_deg", dir);
-  j.min_wrist_angle_deg = get_number(state, "min_wrist_angle_deg", dir);
-  chain.cell.T_base_part = get_transform(state, "T_base_part", dir);
-  chain.cell.T_flange_tcp = get_transform(state, "T_flange_tcp", dir);
+    const fs::path file = dir / read<std::string>(state, "joints_file", dir);
+    const io::CsvTable table = io::read_csv(file);
+    const std::size_t q = columns_of(table, joint_columns(""), file);
+    const bool with_poses = read<bool>(state, "with_poses", dir);
+    const std::size_t pose = with_poses ? columns_of(table, pose_columns(), file) : 0;
+    const bool with_spin = read<bool>(state, "with_spin", dir);
+    const std::size_t spin = with_spin ? table.column("spin_rad") : 0;
+    for (std::size_t r = 0; r < table.rows(); ++r) {
+      j.q.push_back(read_joints(table, r, q));
+      if (with_poses) j.T_base_tcp.push_back(read_pose(table, r, pose));
+      if (with_spin) j.spin.push_back(table.number(r, spin));
+    }
+    j.min_clearance = get_number(state, "min_clearance", dir);
+    const auto turns = state.find("closing_turns");
+    if (turns == state.end() || !turns->is_array() || turns->size() != 6) {
+      throw io::FileError((dir / "stage.json").string() +
+                          ": state.closing_turns must be six integers");
+    }
+    for (int k = 0; k < 6; ++k) j.closing_turns[k] = (*turns)[k].get<int>();
+    j.branch = static_cast<int>(read<long long>(state, "branch", dir));
+    j.branch_name = read<std::string>(state, "branch_name", dir);
+    j.reachable = static_cast<int>(read<long long>(state, "reachable", dir));
+    j.unreachable = static_cast<int>(read<long long>(state, "unreachable", dir));
+    j.max_fk_error_mm = get_number(state, "max_fk_error_mm", dir);
+    j.max_joint_step_deg = get_number(state, "max_joint_step_deg", dir);
+    j.min_wrist_angle_deg = get_number(state, "min_wrist_angle_deg", dir);
+    chain.cell.T_base_part = get_transform(state, "T_base_part", dir);
+    chain.cell.T_flange_tcp = get_transform(state, "T_flange_tcp", dir);
   }
 
   void show(const ChainState& state, ReportData& page) const override { page.add(state.joints); }

@@ -3,7 +3,6 @@
 
 #include "saved_state.hpp"
 #include "solepath/io/error.hpp"
-
 #include "solepath/io/programs.hpp"
 #include "solepath/io/sha256.hpp"
 #include "solepath/pipeline/commands.hpp"
@@ -22,7 +21,9 @@ using namespace state;
 class ExportStage final : public Stage {
  public:
   std::string_view name() const override { return names::kExport; }
-  std::vector<std::string_view> sections() const override { return {names::kProgramsSection, names::kSafetySection}; }
+  std::vector<std::string_view> sections() const override {
+    return {names::kProgramsSection, names::kSafetySection};
+  }
 
   void run(ChainState& state) const override {
     const JobConfig& config = state.config;
@@ -64,26 +65,27 @@ class ExportStage final : public Stage {
     const std::vector<io::ProgramSet>& sets = state.programs;
     Json summary;
 
-          Json programs = Json::array();
-          for (const auto& set : sets) {
-            Json files = Json::array();
-            for (const auto& file : set.files) {
-              files.push_back("programs/" + file.file_name);
-              if (!dir.empty()) io::write_file_atomic(dir / file.file_name, file.text);
-            }
-            programs.push_back({{"format", set.format}, {"files", files}});
-          }
-          state.report[names::kProgramsSection] = programs;
-          state.report[names::kSafetySection] = {{"safe", state.safety.safe()},
-                              {"problems", state.safety.problems},
-                              {"min_joint_margin_deg", state.safety.min_joint_margin_deg},
-                              {"max_joint_step_deg", state.safety.max_joint_step_deg},
-                              {"max_line_step_deg", state.safety.max_line_step_deg},
-                              {"min_wrist_deg", state.safety.min_wrist_deg},
-                              {"poses_checked", state.safety.poses_checked},
-                              {"body_rays", state.safety.body_rays}};
-          summary = {{names::kProgramsSection, programs},
-                     {names::kSafetySection, state.report[names::kSafetySection]}};
+    Json programs = Json::array();
+    for (const auto& set : sets) {
+      Json files = Json::array();
+      for (const auto& file : set.files) {
+        files.push_back("programs/" + file.file_name);
+        if (!dir.empty()) io::write_file_atomic(dir / file.file_name, file.text);
+      }
+      programs.push_back({{"format", set.format}, {"files", files}});
+    }
+    state.report[names::kProgramsSection] = programs;
+    state.report[names::kSafetySection] = {
+        {"safe", state.safety.safe()},
+        {"problems", state.safety.problems},
+        {"min_joint_margin_deg", state.safety.min_joint_margin_deg},
+        {"max_joint_step_deg", state.safety.max_joint_step_deg},
+        {"max_line_step_deg", state.safety.max_line_step_deg},
+        {"min_wrist_deg", state.safety.min_wrist_deg},
+        {"poses_checked", state.safety.poses_checked},
+        {"body_rays", state.safety.body_rays}};
+    summary = {{names::kProgramsSection, programs},
+               {names::kSafetySection, state.report[names::kSafetySection]}};
     return summary;
   }
 

@@ -1,9 +1,9 @@
 #include "saved_state.hpp"
 
-#include "solepath/io/error.hpp"
-
 #include <cmath>
 #include <numbers>
+
+#include "solepath/io/error.hpp"
 
 namespace solepath::pipeline::state {
 
@@ -40,7 +40,8 @@ double get_number(const Json& state, const char* key, const fs::path& dir) {
       if (text == "-inf") return -INFINITY;
     }
   }
-  throw io::FileError((dir / "stage.json").string() + ": state." + key + " is missing or not a number");
+  throw io::FileError((dir / "stage.json").string() + ": state." + key +
+                      " is missing or not a number");
 }
 
 template <typename T>
@@ -56,15 +57,19 @@ T read(const Json& state, const char* key, const fs::path& dir) {
 template long long read<long long>(const Json&, const char*, const fs::path&);
 template bool read<bool>(const Json&, const char*, const fs::path&);
 template std::string read<std::string>(const Json&, const char*, const fs::path&);
-template std::vector<std::string> read<std::vector<std::string>>(const Json&, const char*, const fs::path&);
+template std::vector<std::string> read<std::vector<std::string>>(const Json&, const char*,
+                                                                 const fs::path&);
 template std::array<int, 6> read<std::array<int, 6>>(const Json&, const char*, const fs::path&);
 
-Json vector_json(const Eigen::Vector3d& v) { return Json::array({number(v.x()), number(v.y()), number(v.z())}); }
+Json vector_json(const Eigen::Vector3d& v) {
+  return Json::array({number(v.x()), number(v.y()), number(v.z())});
+}
 
 Eigen::Vector3d get_vector(const Json& state, const char* key, const fs::path& dir) {
   const auto it = state.find(key);
   if (it == state.end() || !it->is_array() || it->size() != 3) {
-    throw io::FileError((dir / "stage.json").string() + ": state." + key + " must be three numbers");
+    throw io::FileError((dir / "stage.json").string() + ": state." + key +
+                        " must be three numbers");
   }
   Eigen::Vector3d v;
   for (int k = 0; k < 3; ++k) v[k] = get_number(Json::object({{"v", (*it)[k]}}), "v", dir);
@@ -163,7 +168,8 @@ geometry::Polyline2 read_loop2(const fs::path& file, bool closed) {
   const std::size_t x = table.column("x_mm"), y = table.column("y_mm");
   geometry::Polyline2 loop;
   loop.closed = closed;
-  for (std::size_t r = 0; r < table.rows(); ++r) loop.points.emplace_back(table.number(r, x), table.number(r, y));
+  for (std::size_t r = 0; r < table.rows(); ++r)
+    loop.points.emplace_back(table.number(r, x), table.number(r, y));
   return loop;
 }
 
@@ -172,6 +178,5 @@ void write_if_missing(const fs::path& file, const std::function<std::string()>& 
   std::error_code ec;
   if (!fs::exists(file, ec)) io::write_file_atomic(file, text());
 }
-
 
 }  // namespace solepath::pipeline::state

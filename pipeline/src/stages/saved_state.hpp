@@ -3,18 +3,17 @@
 // precision), and the small conversions their report sections use.
 #pragma once
 
+#include <array>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
 #include "solepath/geometry/types.hpp"
 #include "solepath/io/dump_readers.hpp"
 #include "solepath/io/writers.hpp"
 #include "solepath/kinematics/robot.hpp"
-
-#include <nlohmann/json.hpp>
-
-#include <array>
-#include <filesystem>
-#include <functional>
-#include <string>
-#include <vector>
 
 namespace solepath::pipeline::state {
 
@@ -36,12 +35,28 @@ Json number(double value);
 double get_number(const Json& state, const char* key, const fs::path& dir);
 
 /// How read() names a type in its error.
-template <typename T> struct StateType;
-template <> struct StateType<long long> { static constexpr const char* kWord = "an integer"; };
-template <> struct StateType<bool> { static constexpr const char* kWord = "true/false"; };
-template <> struct StateType<std::string> { static constexpr const char* kWord = "a string"; };
-template <> struct StateType<std::vector<std::string>> { static constexpr const char* kWord = "a list of strings"; };
-template <> struct StateType<std::array<int, 6>> { static constexpr const char* kWord = "six integers"; };
+template <typename T>
+struct StateType;
+template <>
+struct StateType<long long> {
+  static constexpr const char* kWord = "an integer";
+};
+template <>
+struct StateType<bool> {
+  static constexpr const char* kWord = "true/false";
+};
+template <>
+struct StateType<std::string> {
+  static constexpr const char* kWord = "a string";
+};
+template <>
+struct StateType<std::vector<std::string>> {
+  static constexpr const char* kWord = "a list of strings";
+};
+template <>
+struct StateType<std::array<int, 6>> {
+  static constexpr const char* kWord = "six integers";
+};
 
 /// state[key] as T (the JSON library's conversion); throws io::FileError naming DIR/stage.json
 /// and the key when it is missing or of another type.

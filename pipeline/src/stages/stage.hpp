@@ -5,17 +5,16 @@
 // first uses an option. Adding a stage is adding one file and one row of stage_table().
 #pragma once
 
+#include <array>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string_view>
+#include <vector>
+
 #include "../report_html.hpp"
 #include "../run_stage.hpp"
 #include "names.hpp"
 #include "solepath/pipeline/config.hpp"
-
-#include <nlohmann/json.hpp>
-
-#include <array>
-#include <filesystem>
-#include <string_view>
-#include <vector>
 
 namespace solepath::pipeline {
 
@@ -63,7 +62,8 @@ class Stage {
   virtual void run(ChainState& state) const = 0;
   /// Writes its report.json sections and result files, and with a dump folder `dir` (empty when
   /// not dumping) its dump files; returns the summary for stage.json.
-  virtual nlohmann::ordered_json report(ChainState& state, const std::filesystem::path& dir) const = 0;
+  virtual nlohmann::ordered_json report(ChainState& state,
+                                        const std::filesystem::path& dir) const = 0;
   /// The exact state of its output for run-stage: scalars into `saved` (stage.json's "state"),
   /// per-point data into files in `dir`, at full precision in internal units, so that load()
   /// gives back the same bits. False for a stage whose output is never reloaded (export).
