@@ -34,9 +34,6 @@ constexpr double kReachToleranceRad = 0.01 * kDegToRad;
 constexpr double kArrivalToleranceRad = 1e-6;
 // A move whose chord is below this carries no direction; it scales no step allowance.
 constexpr double kMinChordMm = 1e-6;
-// The body's end next to the nozzle may rest on the surface (nozzle_length_mm = 0 with the tool
-// square to a flat sole): a surface within this of the end face touches, it does not cut.
-constexpr double kContactToleranceMm = 0.05;
 
 // The name validate() and the problems use for a number.
 std::string number(double value) { return detail::message_number(value); }
@@ -169,7 +166,7 @@ class PoseChecks {
   /// the nozzle's tip.
   double body_cut(const Eigen::Isometry3d& T_mesh_tcp) {
     const geometry::BodyCylinder body{options_.body_radius_mm,
-                                      options_.nozzle_length_mm + kContactToleranceMm,
+                                      options_.nozzle_length_mm + geometry::kContactToleranceMm,
                                       options_.nozzle_length_mm + options_.body_length_mm};
     // The tool's z points into the surface; the body lies behind the TCP, along -z.
     return geometry::body_cut(*sole_, T_mesh_tcp.translation(), -T_mesh_tcp.linear().col(2),

@@ -543,7 +543,9 @@ Json parse_json_job(const std::string& text, const std::string& origin) {
 /// Pairs of which only one may be set; setting one switches the other's default off. Setting a
 /// key to 0 unsets it, so `--set resample.points=0 --set resample.spacing_mm=2` can switch a job.
 void resolve_exclusive_pairs(const Reader& reader, const std::string& origin, JobConfig& config) {
-  auto exclusive = [&](const char* a, const char* b, auto& value_a, auto& value_b) {
+  const auto pairs = exclusive_pairs();
+  auto exclusive = [&](const ExclusivePair& pair, auto& value_a, auto& value_b) {
+    const std::string a = pair.section + "." + pair.a, b = pair.section + "." + pair.b;
     const bool set_a = reader.was_set(a) && value_a != 0, set_b = reader.was_set(b) && value_b != 0;
     if (set_a && set_b) {
       throw ConfigError(origin + ": set '" + a + "' or '" + b + "', not both");
@@ -551,10 +553,8 @@ void resolve_exclusive_pairs(const Reader& reader, const std::string& origin, Jo
     if (set_b) value_a = 0;
     if (set_a) value_b = 0;
   };
-  exclusive("resample.spacing_mm", "resample.points", config.resample.spacing_mm,
-            config.resample.points);
-  exclusive("trajectory.speed_mm_s", "trajectory.sample_time_s", config.trajectory.speed_mm_s,
-            config.trajectory.sample_time_s);
+  exclusive(pairs[0], config.resample.spacing_mm, config.resample.points);
+  exclusive(pairs[1], config.trajectory.speed_mm_s, config.trajectory.sample_time_s);
 }
 
 JobConfig load_job_unchecked(const std::optional<std::string>& job_file,
@@ -653,6 +653,11 @@ std::vector<OptionRow> option_rows(const std::string& section) {
                       "' (the stages, robot, cell or tool)");
   }
   return rows;
+}
+
+std::vector<ExclusivePair> exclusive_pairs() {
+  return {{std::string(names::kResample), "spacing_mm", "points"},
+          {std::string(names::kTrajectory), "speed_mm_s", "sample_time_s"}};
 }
 
 std::vector<std::string> derived_sources(const std::string& section) {

@@ -110,21 +110,15 @@ std::string override_key(const std::string& assignment) {
 /// set (config.cpp), the effective config holds both, the unused one as 0: drop that one, or both
 /// when the user sets either, so the user's choice decides as in a job file.
 std::vector<std::string> dump_overrides(Json effective, const std::vector<std::string>& user) {
-  const struct {
-    const char* section;
-    const char* a;
-    const char* b;
-  } kExclusive[] = {{"resample", "spacing_mm", "points"}, {"trajectory", "speed_mm_s", "sample_time_s"}};
-  for (const auto& pair : kExclusive) {
+  for (const ExclusivePair& pair : exclusive_pairs()) {
     if (!effective.contains(pair.section) || !effective[pair.section].is_object()) continue;
     Json& section = effective[pair.section];
     bool user_sets = false;
     for (const auto& assignment : user) {
       const std::string key = override_key(assignment);
-      user_sets |= key == std::string(pair.section) + "." + pair.a ||
-                   key == std::string(pair.section) + "." + pair.b;
+      user_sets |= key == pair.section + "." + pair.a || key == pair.section + "." + pair.b;
     }
-    for (const char* key : {pair.a, pair.b}) {
+    for (const std::string& key : {pair.a, pair.b}) {
       const auto it = section.find(key);
       if (it == section.end()) continue;
       if (user_sets || (it->is_number() && it->get<double>() == 0)) section.erase(key);

@@ -106,6 +106,13 @@ struct OptionRow {
 /// Every option of the job (of one section when `section` is given), in job-file order, from
 /// the field tables with the defaults of a JobConfig{}. Throws ConfigError for an unknown section.
 std::vector<OptionRow> option_rows(const std::string& section = {});
+/// Two options of one section of which only one may be set (the other is 0 in the effective
+/// config): resample.spacing_mm / points, trajectory.speed_mm_s / sample_time_s.
+struct ExclusivePair {
+  std::string section, a, b;
+};
+std::vector<ExclusivePair> exclusive_pairs();
+
 /// The options another section's values are copied into `section`'s derived fields from
 /// (frames: tool.standoff_mm, tool.body_radius_mm, ...), as dotted keys.
 std::vector<std::string> derived_sources(const std::string& section);
