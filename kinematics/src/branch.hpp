@@ -1,5 +1,5 @@
-// Internal to the kinematics module: picking the IK solution that continues a branch.
-// Used by ik.cpp (solve_ik) and trajectory.cpp (the rows plan_trajectory adds).
+// Internal to the kinematics module: picking the IK solution that continues a branch (defined in
+// branch.cpp). Used by ik.cpp (solve_ik) and trajectory.cpp (the rows plan_trajectory adds).
 #pragma once
 
 #include <array>
@@ -12,6 +12,10 @@ namespace solepath::kinematics::detail {
 /// The value q + 2 pi k inside [lower, upper] nearest to `reference`; false when no turn of q is
 /// inside the limits.
 bool nearest_turn(double q, double reference, double lower, double upper, double& out) noexcept;
+
+/// How far the nearest turn of q (within three turns) lies outside [lower, upper], rad; 0 when
+/// some turn is inside.
+double limit_violation(double q, double lower, double upper) noexcept;
 
 /// The next joints of a branch: among the IK solutions of the next pose, the in-limit candidate
 /// nearest to `previous` by max |dq| (each joint turned by whole turns where its range allows).

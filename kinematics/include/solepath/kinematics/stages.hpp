@@ -8,6 +8,8 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -85,11 +87,78 @@ struct JointPath {
 /// Of the configurations that serve every pose, the one kept has the largest min_clearance (ties:
 /// lower cost). With Spin::free the chosen spins are then smoothed along the path (kept when the
 /// result is still valid and its largest joint step is not larger).
-/// Throws std::runtime_error when no branch serves every pose: naming the poses that no solution
-/// serves and why (out of reach, joint limits, wrist singularity), else the pose where the
-/// furthest branch stopped (step too large, joint range), or the closing step.
+/// Throws IkFailure (a std::runtime_error) when no branch serves every pose: naming the poses
+/// that no solution serves and why (out of reach, joint limits, wrist singularity), else the pose
+/// where the furthest branch stopped (step too large, joint range), or the closing step.
 JointPath solve_ik(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Robot& robot,
                    const Cell& cell, const IkOptions& options, Spin spin = Spin::fixed);
+
+/// Why solve_ik found no branch.
+enum class IkFailureReason {
+  // A pose that no IK solution serves:
+  out_of_reach,       ///< no solution at all (the wrist centre is out of the arm's reach)
+  joint_limits,       ///< every solution has a joint without a turn inside its range
+  wrist_singularity,  ///< the solutions inside the limits are all within the wrist margin
+  // Every pose has solutions, but the branch that got furthest stops before the last pose:
+  joint_range,            ///< a joint of a turn or more of range would sweep beyond it
+  step_too_large,         ///< every continuation moves a joint by more than max_step_deg
+  no_solution_on_branch,  ///< the branch's own configuration has no solution there
+  // Every branch reaches the last pose, but none steps back to pose 0:
+  closing_step,  ///< the closing step moves a joint by more than max_step_deg or out of range
+};
+
+/// One place where solve_ik fails and why. Fields that do not apply to the reason keep their
+/// defaults; joints and configurations are 0-based (messages print joints 1-based).
+struct PoseFailure {
+  IkFailureReason reason = IkFailureReason::out_of_reach;
+  /// The pose (0-based) no solution serves, or the first pose the furthest branch does not
+  /// reach; closing_step: the last pose, whose step back to pose 0 fails.
+  int pose = -1;
+  /// joint_limits: the joint furthest outside its range in the closest solution; joint_range:
+  /// the joint whose sweep leaves its range; step_too_large, closing_step: the joint that makes
+  /// the smallest too-large step. -1 where none applies.
+  int joint = -1;
+  /// joint_limits: the closest solution (0..7, see configuration_name); joint_range,
+  /// step_too_large, no_solution_on_branch: the configuration of the branch that got furthest.
+  int configuration = -1;
+  double joint_rad = 0;  ///< joint_limits: that joint's angle in the closest solution, as solved
+  double lower_rad = 0;  ///< joint_limits: that joint's range
+  double upper_rad = 0;
+  /// step_too_large, closing_step: the smallest largest-joint step that any continuation needs.
+  double step_rad = 0;
+  /// wrist_singularity: the wrist's distance from it in the best solution inside the limits.
+  double wrist_rad = 0;
+};
+
+/// Everything solve_ik knows about its failure, and the message made of it.
+struct IkFailureInfo {
+  int pose_count = 0;            ///< poses solved
+  double max_step_deg = 0;       ///< IkOptions::max_step_deg of the search
+  double wrist_margin_rad = 0;   ///< IkOptions::wrist_margin_deg of the search, in rad
+  /// The poses that no solution serves, in pose order, each with out_of_reach, joint_limits or
+  /// wrist_singularity; empty when every pose has a solution.
+  std::vector<PoseFailure> unreachable;
+  /// When `unreachable` is empty: where the furthest branch stopped, or the closing step.
+  PoseFailure branch_end;
+
+  /// The failure the message leads with: the first unreachable pose, else branch_end.
+  const PoseFailure& headline() const noexcept {
+    return unreachable.empty() ? branch_end : unreachable.front();
+  }
+  /// The text of IkFailure::what(): with several unreachable poses, one group per reason (runs of
+  /// poses as ranges, the details of the group's first pose).
+  std::string message() const;
+};
+
+/// What solve_ik throws when no branch serves every pose.
+class IkFailure : public std::runtime_error {
+ public:
+  explicit IkFailure(IkFailureInfo info);
+  const IkFailureInfo& info() const noexcept { return *info_; }
+
+ private:
+  std::shared_ptr<const IkFailureInfo> info_;  // shared: copying an exception must not throw
+};
 
 struct TrajectoryOptions {
   double speed_mm_s = 40;            ///< process TCP speed (0 = use sample_time_s)
