@@ -1,5 +1,6 @@
 // Stage ik: one continuous branch inside the limits, the free spin about the tool axis, the
-// search against exhaustive enumeration, and the errors when there is no branch.
+// search against exhaustive enumeration, the failures when there is no branch (IkFailureInfo's
+// fields) and their message text.
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -30,15 +31,24 @@ Robot ur5e_robot() {
   return robot;
 }
 
-std::string runtime_error_of(const std::vector<Eigen::Isometry3d>& poses, const Robot& robot,
-                             const Cell& cell, const IkOptions& options,
-                             Spin spin = Spin::fixed) {
+// What solve_ik throws for poses no branch serves; fails the test when it throws nothing, or
+// something other than IkFailure.
+IkFailureInfo ik_failure_of(const std::vector<Eigen::Isometry3d>& poses, const Robot& robot,
+                            const Cell& cell, const IkOptions& options, Spin spin = Spin::fixed) {
   try {
     solve_ik(poses, robot, cell, options, spin);
-  } catch (const std::runtime_error& e) {
-    return e.what();
+  } catch (const IkFailure& e) {
+    EXPECT_EQ(e.what(), e.info().message());
+    return e.info();
   }
-  return "no exception";
+  ADD_FAILURE() << "no IkFailure";
+  return {};
+}
+
+std::vector<int> poses_of(const std::vector<PoseFailure>& failures) {
+  std::vector<int> poses;
+  for (const PoseFailure& f : failures) poses.push_back(f.pose);
+  return poses;
 }
 
 double max_abs_step(const Joints& a, const Joints& b) {
@@ -179,9 +189,9 @@ std::vector<Eigen::Isometry3d> leaning_circle(double lead_deg) {
 }
 
 TEST(SolveIk, FreeSpinClosesTheLoopWhenTheToolLeansAlongTheTravel) {
-  // Issue 5's known defect (the paper case with frames.lead_deg = 25, IkClosure.*): before the
-  // fix this loop failed to close, joint 6 34.8 deg off, the turn that transport round the cone
-  // leaves.
+  // The paper case with frames.lead_deg = 25 (IkClosure.*): transport round the cone that the
+  // leaning tool axis sweeps comes back turned, so a search that did not spread that turn over
+  // the loop (make_grid) would end joint 6 34.8 deg from where it started and fail to close.
   const Robot robot = solepath::test::paper_robot();
   const auto poses = leaning_circle(25);
   const JointPath path = solve_ik(poses, robot, Cell{}, IkOptions{}, Spin::free);
@@ -290,23 +300,46 @@ TEST(SolveIk, PartPoseAndToolOffsetAreApplied) {
   const JointPath path = solve_ik(poses, robot, cell, options);
   check_path(path, poses, robot, cell, 10, Spin::fixed, false);
   EXPECT_LT(path.min_wrist_angle_deg, 5.0);
-  const std::string message = runtime_error_of(poses, robot, cell, IkOptions{});
-  EXPECT_NE(message.find("wrist singularity"), std::string::npos) << message;
-  EXPECT_NE(message.find("wrist_margin_deg = 5"), std::string::npos) << message;
+  const IkFailureInfo failure = ik_failure_of(poses, robot, cell, IkOptions{});
+  ASSERT_FALSE(failure.unreachable.empty());
+  for (const PoseFailure& f : failure.unreachable) {
+    EXPECT_EQ(f.reason, IkFailureReason::wrist_singularity) << "pose " << f.pose;
+    EXPECT_LT(f.wrist_rad, 5 * deg) << "pose " << f.pose;
+  }
+  EXPECT_DOUBLE_EQ(failure.wrist_margin_rad, 5 * deg);
 }
 
 TEST(SolveIk, OutOfReachPoseThrowsNamingItsIndex) {
   const Robot robot = solepath::test::paper_robot();
   auto poses = circle_poses({400, 0, 100}, 60, 146, false);
   poses[37].translation() = Eigen::Vector3d(2000, 0, 0);
-  const std::string message = runtime_error_of(poses, robot, Cell{}, IkOptions{});
-  EXPECT_EQ(message.rfind("pose 37 (of 146) cannot be reached: out of reach", 0), 0u) << message;
+  const IkFailureInfo one = ik_failure_of(poses, robot, Cell{}, IkOptions{});
+  ASSERT_EQ(one.unreachable.size(), 1u);
+  EXPECT_EQ(one.headline().reason, IkFailureReason::out_of_reach);
+  EXPECT_EQ(one.headline().pose, 37);
+  EXPECT_EQ(one.pose_count, 146);
 
   poses = circle_poses({400, 0, 100}, 60, 146, false);
   for (int i : {0, 1, 2, 90}) poses[i].translation() = Eigen::Vector3d(0, 0, 3000);
-  const std::string several = runtime_error_of(poses, robot, Cell{}, IkOptions{}, Spin::free);
-  EXPECT_EQ(several.rfind("4 of 146 poses cannot be reached: poses 0..2, 90: out of reach", 0), 0u)
-      << several;
+  const IkFailureInfo several = ik_failure_of(poses, robot, Cell{}, IkOptions{}, Spin::free);
+  EXPECT_EQ(poses_of(several.unreachable), (std::vector<int>{0, 1, 2, 90}));
+  for (const PoseFailure& f : several.unreachable) {
+    EXPECT_EQ(f.reason, IkFailureReason::out_of_reach) << "pose " << f.pose;
+  }
+}
+
+TEST(SolveIk, FailuresReadAsBeforeWhenCaughtAsRuntimeError) {
+  // Callers that catch std::runtime_error (the pipeline, placement) get the whole message.
+  const Robot robot = solepath::test::paper_robot();
+  auto poses = circle_poses({400, 0, 100}, 60, 146, false);
+  for (int i : {0, 1, 2, 90}) poses[i].translation() = Eigen::Vector3d(0, 0, 3000);
+  try {
+    solve_ik(poses, robot, Cell{}, IkOptions{}, Spin::free);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "4 of 146 poses cannot be reached: poses 0..2, 90: out of reach (pose 0: "
+                           "no inverse kinematics solution)");
+  }
 }
 
 TEST(SolveIk, JointLimitsAndStepsAreReported) {
@@ -315,18 +348,46 @@ TEST(SolveIk, JointLimitsAndStepsAreReported) {
   narrow.upper[0] = 10 * deg;
   // At 45 deg azimuth, axis 1 needs 45 deg (front) or -135 deg (back).
   const auto poses = circle_poses({300, 300, 100}, 40, 50, false);
-  const std::string limits = runtime_error_of(poses, narrow, Cell{}, IkOptions{});
-  EXPECT_EQ(limits.rfind("50 of 50 poses cannot be reached: poses 0..49: joint limits", 0), 0u)
-      << limits;
-  EXPECT_NE(limits.find("joint 1 at 41.4237 deg, range -10..10 deg"), std::string::npos) << limits;
+  const IkFailureInfo limits = ik_failure_of(poses, narrow, Cell{}, IkOptions{});
+  ASSERT_EQ(limits.unreachable.size(), 50u);
+  for (const PoseFailure& f : limits.unreachable) {
+    EXPECT_EQ(f.reason, IkFailureReason::joint_limits) << "pose " << f.pose;
+    EXPECT_EQ(f.joint, 0) << "pose " << f.pose;
+    EXPECT_DOUBLE_EQ(f.lower_rad, -10 * deg);
+    EXPECT_DOUBLE_EQ(f.upper_rad, 10 * deg);
+  }
+  const PoseFailure& first = limits.headline();
+  EXPECT_EQ(first.pose, 0);
+  EXPECT_EQ(configuration_name(first.configuration), "front/up/noflip");
+  EXPECT_NEAR(first.joint_rad / deg, 41.4237, 1e-4);
 
   IkOptions tiny;
   tiny.max_step_deg = 0.01;
-  const std::string step = runtime_error_of(circle_poses({400, 0, 100}, 60, 146, false),
-                                            solepath::test::paper_robot(), Cell{}, tiny);
-  EXPECT_EQ(step.rfind("pose 1 (of 146) is not reached on any continuous branch: step", 0), 0u)
-      << step;
-  EXPECT_NE(step.find("max_step_deg = 0.01"), std::string::npos) << step;
+  const IkFailureInfo step = ik_failure_of(circle_poses({400, 0, 100}, 60, 146, false),
+                                           solepath::test::paper_robot(), Cell{}, tiny);
+  EXPECT_TRUE(step.unreachable.empty());
+  EXPECT_EQ(step.branch_end.reason, IkFailureReason::step_too_large);
+  EXPECT_EQ(step.branch_end.pose, 1);
+  EXPECT_GT(step.branch_end.step_rad, 0.01 * deg);
+  EXPECT_EQ(step.max_step_deg, 0.01);
+}
+
+TEST(SolveIk, AWideJointsSweepStopsTheBranchWhereItLeavesTheRange) {
+  // The tool follows the tangent round an open loop, so joint 6 turns a whole turn with it. Cut
+  // to +-185 deg its range is still a turn or more (wide: any start turn), but the sweep from
+  // the angle it starts at reaches a limit about three quarters of the way round.
+  Robot robot = solepath::test::paper_robot();
+  robot.lower[5] = -185 * deg;
+  robot.upper[5] = 185 * deg;
+  IkOptions open;
+  open.closed = false;
+  const IkFailureInfo failure =
+      ik_failure_of(circle_poses({400, 0, 100}, 60, 200, true), robot, Cell{}, open);
+  EXPECT_TRUE(failure.unreachable.empty());
+  EXPECT_EQ(failure.branch_end.reason, IkFailureReason::joint_range);
+  EXPECT_EQ(failure.branch_end.joint, 5);
+  EXPECT_EQ(failure.branch_end.pose, 149);
+  EXPECT_EQ(configuration_name(failure.branch_end.configuration), "front/up/noflip");
 }
 
 TEST(SolveIk, ClosingTheLoopIsCheckedWhenClosed) {
@@ -346,8 +407,74 @@ TEST(SolveIk, ClosingTheLoopIsCheckedWhenClosed) {
   open.closed = false;
   const JointPath path = solve_ik(poses, robot, Cell{}, open);
   EXPECT_EQ(int(path.q.size()), 146);
-  const std::string message = runtime_error_of(poses, robot, Cell{}, IkOptions{});
-  EXPECT_EQ(message.rfind("closing the loop from pose 145 back to pose 0", 0), 0u) << message;
+  const IkFailureInfo failure = ik_failure_of(poses, robot, Cell{}, IkOptions{});
+  EXPECT_TRUE(failure.unreachable.empty());
+  EXPECT_EQ(failure.branch_end.reason, IkFailureReason::closing_step);
+  EXPECT_EQ(failure.branch_end.pose, 145);
+  EXPECT_EQ(failure.branch_end.joint, 5);
+  EXPECT_GT(failure.branch_end.step_rad, 10 * deg);
+}
+
+TEST(IkFailureMessage, GroupsUnreachablePosesByReasonWithTheFirstPosesDetails) {
+  IkFailureInfo info;
+  info.pose_count = 30;
+  info.max_step_deg = 10;
+  info.wrist_margin_rad = 5 * deg;
+  PoseFailure limits;
+  limits.reason = IkFailureReason::joint_limits;
+  limits.configuration = 2;
+  limits.joint = 3;
+  limits.joint_rad = 100 * deg;
+  limits.lower_rad = -90 * deg;
+  limits.upper_rad = 90 * deg;
+  PoseFailure reach;
+  reach.reason = IkFailureReason::out_of_reach;
+  for (int pose : {3, 4, 5, 6, 8, 10, 12, 14, 16, 18, 20}) {
+    PoseFailure f = pose == 3 || pose == 5 || pose == 6 ? limits : reach;
+    f.pose = pose;
+    if (pose == 5) f.joint_rad = 120 * deg;  // only the group's first pose is detailed
+    info.unreachable.push_back(f);
+  }
+  EXPECT_EQ(info.message(),
+            "11 of 30 poses cannot be reached: poses 3, 5..6: joint limits (pose 3: closest: "
+            "front/down/noflip with joint 4 at 100 deg, range -90..90 deg); poses 4, 8, 10, 12, "
+            "14, 16, ...: out of reach (pose 4: no inverse kinematics solution)");
+
+  info.unreachable.resize(1);
+  info.unreachable[0].reason = IkFailureReason::wrist_singularity;
+  info.unreachable[0].wrist_rad = 2.5 * deg;
+  EXPECT_EQ(info.message(),
+            "pose 3 (of 30) cannot be reached: wrist singularity (the best solution inside the "
+            "limits has its wrist 2.5 deg from it, wrist_margin_deg = 5)");
+}
+
+TEST(IkFailureMessage, NamesWhereTheFurthestBranchStopped) {
+  IkFailureInfo info;
+  info.pose_count = 117;
+  info.max_step_deg = 7.5;
+  info.branch_end.reason = IkFailureReason::no_solution_on_branch;
+  info.branch_end.pose = 28;
+  info.branch_end.configuration = 1;
+  EXPECT_EQ(info.message(),
+            "pose 28 (of 117) is not reached on any continuous branch: no solution of this "
+            "configuration inside the limits and the wrist margin (the branch that got furthest "
+            "is front/up/flip)");
+  info.branch_end.reason = IkFailureReason::step_too_large;
+  info.branch_end.joint = 5;
+  info.branch_end.step_rad = 12.5 * deg;
+  EXPECT_EQ(info.message(),
+            "pose 28 (of 117) is not reached on any continuous branch: step: every continuation "
+            "inside the limits moves joint 6 by 12.5 deg or more, more than max_step_deg = 7.5 "
+            "(the branch that got furthest is front/up/flip)");
+  info.branch_end = {};
+  info.branch_end.reason = IkFailureReason::closing_step;
+  info.branch_end.pose = 116;
+  info.branch_end.joint = 5;
+  info.branch_end.step_rad = 90 * deg;
+  EXPECT_EQ(info.message(),
+            "closing the loop from pose 116 back to pose 0 fails on every continuous branch: the "
+            "smallest closing step moves joint 6 by 90 deg (max_step_deg = 7.5) or leaves its "
+            "range");
 }
 
 TEST(SolveIk, UrArmFollowsALoopWithEveryJointWide) {

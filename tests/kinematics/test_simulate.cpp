@@ -312,7 +312,7 @@ TEST(SimulateTracking, ErrorsAreTheTcpDifferencesOverTheProcessSegment) {
 
 TEST(SimulateTracking, FeedForwardTracksTheCircleExactly) {
   // Acceleration feed-forward on the double integrator cancels the error dynamics' input: what is
-  // left is the integration's own error (issue: within 0.001 mm and 0.001 deg).
+  // left is the integration's own error, orders of magnitude inside 0.001 mm and 0.001 deg.
   const Robot robot = solepath::test::paper_robot();
   const Trajectory tr = paper_timing(paper_circle(robot), robot);
   SimulateOptions options;
