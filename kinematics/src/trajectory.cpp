@@ -12,23 +12,30 @@
 //     then two box filters of the same reach, which stays below the cap everywhere), and a
 //     (1 - cos) ramp from rest at either end; repeated with tighter caps where the smoothed law
 //     still breaks a limit (the blends add tangential acceleration);
-//  4. rows get q, dq = Q' v, ddq = Q'' v^2 + Q' a; interpolate_joints joins them with quintics.
+//  4. rows get q, dq = Q' v, ddq = Q'' v^2 + Q' a; interpolate_joints joins them with quintics;
+//  5. the slow-downs are read off the law, and the result is measured on the interpolated
+//     reference (TCP speed, joint ratios, chord deviation).
+// plan_trajectory runs these phases in order: build_stroke (1), arc_lengths and JointSpline (2),
+// plan_law (3), add_timed_rows (4), find_slowdowns and the measure_* functions (5).
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <iomanip>
 #include <limits>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "branch.hpp"
+#include "number.hpp"
 #include "solepath/kinematics/rotation.hpp"
 #include "solepath/kinematics/stages.hpp"
 
 namespace solepath::kinematics {
 
 namespace {
+
+using detail::number;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kRadToDeg = 180 / kPi;
@@ -56,12 +63,6 @@ constexpr double kRatioSlack = 1e-9;
 // speed and acceleration over the mean speed (d/T) and d/T^2.
 constexpr double kQuinticPeakSpeed = 1.875;
 const double kQuinticPeakAccel = 10 / std::sqrt(3.0);
-
-std::string number(double value) {
-  std::ostringstream out;
-  out << std::setprecision(6) << value;
-  return out.str();
-}
 
 Eigen::Isometry3d interpolate_pose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
                                    double f) {
@@ -255,10 +256,467 @@ double ramp_time(double x, double c, double d) {
   return (lo + hi) / 2;
 }
 
+// ---- rows of the main stroke: run-up, loop, overlap, run-out ---------------------------------
+
+/// The process loop: its points indexed by any integer (modulo n), with the joints unrolled over
+/// the laps between, so a joint that turns a whole turn round the loop continues past 2 pi.
+struct Loop {
+  const std::vector<Eigen::Isometry3d>& P;
+  const std::vector<Joints>& q;
+  int n = 0;
+  Joints turn{};  // each joint's whole turns round the loop, rad (closing_joints)
+
+  int index(long i) const { return int(((i % n) + n) % n); }
+  /// Length of loop interval i: P[i] -> P[i + 1].
+  double chord(long i) const {
+    return (P[index(i + 1)].translation() - P[index(i)].translation()).norm();
+  }
+  Joints unrolled(long i) const {
+    const long lap = i >= 0 ? i / n : -((-i + n - 1) / n);
+    Joints joints = q[index(i)];
+    for (int j = 0; j < 6; ++j) joints[j] += double(lap) * turn[j];
+    return joints;
+  }
+};
+
+/// The loop's length; throws where two neighbouring process points coincide.
+double loop_length(const Loop& loop) {
+  double loop_mm = 0;
+  for (int i = 0; i < loop.n; ++i) {
+    if (!(loop.chord(i) > 0)) {
+      throw std::runtime_error("process points " + std::to_string(i) + " and " +
+                               std::to_string((i + 1) % loop.n) + " coincide");
+    }
+    loop_mm += loop.chord(i);
+  }
+  return loop_mm;
+}
+
+/// Closing the loop: the joints at P0 after one turn, followed from the last point; sets each
+/// joint's whole turns since P0 in loop.turn.
+Joints closing_joints(Loop& loop, const Robot& robot, const Cell& cell) {
+  const int n = loop.n;
+  const Joints q_closing =
+      follow_line(robot, cell, loop.q[n - 1], loop.P[n - 1], loop.P[0], "closing the loop");
+  for (int j = 0; j < 6; ++j) {
+    const double turns = std::round((q_closing[j] - loop.q[0][j]) / (2 * kPi));
+    if (std::abs(q_closing[j] - loop.q[0][j] - 2 * kPi * turns) > 1e-6) {
+      throw std::runtime_error("closing the loop: joint " + std::to_string(j + 1) +
+                               " returns to P0 at " + number(q_closing[j] * kRadToDeg) +
+                               " deg, not a whole turn from " + number(loop.q[0][j] * kRadToDeg) +
+                               " deg (the branch changed)");
+    }
+    loop.turn[j] = 2 * kPi * turns;
+  }
+  return q_closing;
+}
+
+/// The rows from R0 to R1, at rest at both ends: run-up, the closed loop, overlap, run-out.
+struct Stroke {
+  std::vector<TrajectoryPoint> rows;
+  std::size_t first_process = 0, last_process = 0;  // P0 and the last process row
+  double run_up = 0, run_out = 0;                   // mm along the loop before and after them
+};
+
+Stroke build_stroke(const Loop& loop, const Joints& q_closing, const Robot& robot,
+                    const Cell& cell, const TrajectoryOptions& options, double ramp_wanted) {
+  const int n = loop.n;
+  const std::vector<Eigen::Isometry3d>& P = loop.P;
+  Stroke stroke;
+  std::vector<TrajectoryPoint>& rows = stroke.rows;
+  // Run-up: whole chords back from P0 until the ramp fits.
+  long first = 0;
+  while (stroke.run_up < ramp_wanted) stroke.run_up += loop.chord(--first);
+  for (long i = first; i < 0; ++i) {
+    rows.push_back(row(Segment::approach, P[loop.index(i)], loop.unrolled(i)));
+    check_limits(robot, rows.back().q, "the run-up before P0 (row at loop point " +
+                                           std::to_string(loop.index(i)) + ")");
+  }
+  stroke.first_process = rows.size();
+  for (long i = 0; i < n; ++i) rows.push_back(row(Segment::process, P[i], loop.unrolled(i)));
+  rows.push_back(row(Segment::process, P[0], q_closing));
+  // Overlap: whole chords past P0, the last one cut so the overlap is exactly overlap_mm.
+  long at = n;  // unrolled index of the last process row, or of the chord it lies on
+  double cut = 0;  // fraction of chord `at` covered by the last process row (0: on point `at`)
+  for (double remaining = options.overlap_mm; remaining > 1e-9;) {
+    const double length = loop.chord(at);
+    if (remaining >= length - 1e-9) {
+      ++at;
+      rows.push_back(row(Segment::process, P[loop.index(at)], loop.unrolled(at)));
+      remaining -= length;
+    } else {
+      cut = remaining / length;
+      const Eigen::Isometry3d T = interpolate_pose(P[loop.index(at)], P[loop.index(at + 1)], cut);
+      rows.push_back(row(Segment::process, T,
+                         follow_line(robot, cell, rows.back().q, rows.back().T_base_tcp, T,
+                                     "overlap")));
+      remaining = 0;
+    }
+  }
+  stroke.last_process = rows.size() - 1;
+  // Run-out: on along the loop until the ramp fits.
+  stroke.run_out = cut > 0 ? (1 - cut) * loop.chord(at) : 0;
+  if (cut > 0) {
+    ++at;
+    rows.push_back(row(Segment::retract, P[loop.index(at)], loop.unrolled(at)));
+  }
+  while (stroke.run_out < ramp_wanted) {
+    stroke.run_out += loop.chord(at);
+    ++at;
+    rows.push_back(row(Segment::retract, P[loop.index(at)], loop.unrolled(at)));
+    check_limits(robot, rows.back().q,
+                 "the run-out after the last process row (row at loop point " +
+                     std::to_string(loop.index(at)) + ")");
+  }
+  return stroke;
+}
+
+/// Arc length of the TCP at each row, from the first; throws where two rows coincide.
+std::vector<double> arc_lengths(const std::vector<TrajectoryPoint>& rows) {
+  const std::size_t K = rows.size();
+  std::vector<double> s(K, 0.0);
+  for (std::size_t k = 1; k < K; ++k) {
+    s[k] = s[k - 1] +
+           (rows[k].T_base_tcp.translation() - rows[k - 1].T_base_tcp.translation()).norm();
+    if (!(s[k] > s[k - 1])) {
+      throw std::runtime_error("rows " + std::to_string(k - 1) + " and " + std::to_string(k) +
+                               " of the loop coincide");
+    }
+  }
+  return s;
+}
+
+// ---- the time law of the stroke ---------------------------------------------------------------
+
+/// s(t) on a grid over the stroke, and where its rows lie on it.
 struct Law {
   std::vector<LawSample> g;
+  std::vector<std::size_t> knot_sample;  // grid index of each row
   double ramp_up_s = 0;
+  double required_speed_ratio = 0, required_accel_ratio = 0;  // at constant process speed
 };
+
+/// The grid, kGridPerInterval samples per row interval and one at the end, with Q', Q'' and the
+/// speed cap of the joint limits at each sample.
+void make_law_grid(Law& law, const std::vector<double>& s, const JointSpline& spline,
+                   const Robot& robot, double speed) {
+  std::vector<LawSample>& g = law.g;
+  const std::size_t K = s.size();
+  for (std::size_t k = 0; k + 1 < K; ++k) {
+    for (int m = 0; m < kGridPerInterval; ++m) {
+      LawSample sample;
+      sample.s = s[k] + (s[k + 1] - s[k]) * m / kGridPerInterval;
+      sample.interval = k;
+      g.push_back(sample);
+    }
+  }
+  {
+    LawSample last;
+    last.s = s.back();
+    last.interval = K - 2;
+    g.push_back(last);
+  }
+  law.knot_sample.resize(K);
+  for (std::size_t k = 0; k < K; ++k) {
+    law.knot_sample[k] = std::min(g.size() - 1, k * kGridPerInterval);
+  }
+  for (LawSample& sample : g) {
+    Joints q;
+    spline.evaluate(sample.interval, sample.s, q, sample.d1, sample.d2);
+    sample.cap = speed;
+    for (int j = 0; j < 6; ++j) {
+      const double by_speed = kLimitTarget * robot.max_speed[j] / std::abs(sample.d1[j]);
+      const double by_accel = std::sqrt(kLimitTarget * robot.max_accel[j] / std::abs(sample.d2[j]));
+      if (by_speed < sample.cap) {
+        sample.cap = by_speed;
+        sample.cap_joint = j;
+        sample.cap_is_accel = false;
+      }
+      if (by_accel < sample.cap) {
+        sample.cap = by_accel;
+        sample.cap_joint = j;
+        sample.cap_is_accel = true;
+      }
+    }
+  }
+}
+
+/// One pass of the law: the caps (with the tightening so far) smoothed, the ramps at the lowest
+/// cap near either end, and t, v and a at every sample.
+void time_law_pass(Law& law, double speed, double s_start, double s_end, double reach) {
+  std::vector<LawSample>& g = law.g;
+  const double L = g.back().s;
+  std::vector<double> cap(g.size());
+  for (std::size_t i = 0; i < g.size(); ++i) cap[i] = std::min(speed, g[i].cap) * g[i].extra;
+  // The ramps run at one speed each: the lowest cap from the stroke's end to two reaches past
+  // the ramp, which keeps the smoothed law flat over the whole ramp.
+  double c_up = speed, c_down = speed;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (g[i].s <= s_start + 3 * reach) c_up = std::min(c_up, cap[i]);
+    if (g[i].s >= s_end - 3 * reach) c_down = std::min(c_down, cap[i]);
+  }
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (g[i].s <= s_start + 2 * reach) cap[i] = std::min(cap[i], c_up);
+    if (g[i].s >= s_end - 2 * reach) cap[i] = std::min(cap[i], c_down);
+  }
+  std::vector<double> v = box(g, box(g, erode(g, cap, reach), reach / 2), reach / 2);
+  // Ramps: (1 - cos) from rest to c_up over [0, s_start] and back to rest over [s_end, L].
+  const double T_up = 2 * s_start / c_up, T_down = 2 * (L - s_end) / c_down;
+  law.ramp_up_s = T_up;
+  double t_middle = T_up;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    LawSample& x = g[i];
+    if (x.s <= s_start) {
+      x.t = ramp_time(x.s, c_up, s_start);
+      x.v = c_up / 2 * (1 - std::cos(kPi * x.t / T_up));
+      x.a = c_up * kPi / (2 * T_up) * std::sin(kPi * x.t / T_up);
+    } else if (x.s < s_end) {
+      const double v0 = g[i - 1].s <= s_start ? c_up : v[i - 1], v1 = v[i];
+      const double ds = x.s - g[i - 1].s;
+      t_middle += std::abs(v1 - v0) > 1e-12 * v0 ? ds * std::log(v1 / v0) / (v1 - v0)
+                                                  : 2 * ds / (v0 + v1);
+      x.t = t_middle;
+      x.v = v1;
+      const double vr = g[i + 1].s >= s_end ? c_down : v[i + 1];
+      x.a = x.v * (vr - v0) / (g[i + 1].s - g[i - 1].s);
+    } else {
+      if (g[i - 1].s < s_end) {  // the first sample at or past s_end closes the middle
+        const double v0 = g[i - 1].s <= s_start ? c_up : v[i - 1];
+        const double ds = s_end - g[i - 1].s;
+        t_middle += std::abs(c_down - v0) > 1e-12 * v0
+                        ? ds * std::log(c_down / v0) / (c_down - v0)
+                        : 2 * ds / (v0 + c_down);
+      }
+      // Mirror of the run-up, measured back from the end.
+      const double back = ramp_time(L - x.s, c_down, L - s_end);
+      x.t = t_middle + T_down - back;
+      x.v = c_down / 2 * (1 - std::cos(kPi * back / T_down));
+      x.a = -c_down * kPi / (2 * T_down) * std::sin(kPi * back / T_down);
+    }
+  }
+}
+
+/// Checks the limits on the grid and tightens the caps where they break; true when every
+/// sample is within them. Also measures the ratios the process speed itself would need.
+bool check_and_tighten(Law& law, const Robot& robot, double speed, double s_start,
+                       double s_end) {
+  bool within = true;
+  law.required_speed_ratio = law.required_accel_ratio = 0;
+  for (LawSample& x : law.g) {
+    double rv = 0, ra = 0;
+    for (int j = 0; j < 6; ++j) {
+      rv = std::max(rv, std::abs(x.d1[j] * x.v) / robot.max_speed[j]);
+      ra = std::max(ra, std::abs(x.d2[j] * x.v * x.v + x.d1[j] * x.a) / robot.max_accel[j]);
+      if (x.s >= s_start && x.s <= s_end) {
+        law.required_speed_ratio = std::max(
+            law.required_speed_ratio, std::abs(x.d1[j] * speed) / robot.max_speed[j]);
+        law.required_accel_ratio = std::max(
+            law.required_accel_ratio, std::abs(x.d2[j] * speed * speed) / robot.max_accel[j]);
+      }
+    }
+    if (rv > 1 + kRatioSlack || ra > 1 + kRatioSlack) {
+      within = false;
+      x.extra *= 0.98 * std::min(rv > 1 ? 1 / rv : 1.0, ra > 1 ? 1 / std::sqrt(ra) : 1.0);
+    }
+  }
+  return within;
+}
+
+/// The time law of the stroke: passes of time_law_pass and check_and_tighten until the limits
+/// hold (a warning when kMaxLimitPasses do not get there).
+Law plan_law(const std::vector<double>& s, const JointSpline& spline, const Robot& robot,
+             double speed, double s_start, double s_end, double ramp_wanted,
+             std::vector<std::string>& warnings) {
+  Law law;
+  make_law_grid(law, s, spline, robot, speed);
+  const double reach = ramp_wanted / 2;  // how far a slow-down blends out on either side
+  for (int pass = 0;; ++pass) {
+    time_law_pass(law, speed, s_start, s_end, reach);
+    if (check_and_tighten(law, robot, speed, s_start, s_end)) break;
+    if (pass + 1 == kMaxLimitPasses) {
+      warnings.push_back("the slow-down did not bring every joint within its limits in " +
+                         std::to_string(kMaxLimitPasses) + " passes; see the joint ratios");
+      break;
+    }
+  }
+  return law;
+}
+
+// ---- rows with times and derivatives ----------------------------------------------------------
+
+/// Rest-to-rest time of a straight move of `distance` at approach_speed_mm_s, stretched (with a
+/// warning naming `what`) where a joint would break a limit.
+double move_time(const Robot& robot, const TrajectoryOptions& options, const Joints& qa,
+                 const Joints& qb, double distance, const char* what,
+                 std::vector<std::string>& warnings) {
+  double T = distance / options.approach_speed_mm_s;
+  double stretch = 1;
+  int joint = -1;
+  for (int j = 0; j < 6; ++j) {
+    const double dq = std::abs(qb[j] - qa[j]);
+    const double by_speed = kQuinticPeakSpeed * dq / (T * robot.max_speed[j]) / kLimitTarget;
+    const double by_accel =
+        std::sqrt(kQuinticPeakAccel * dq / (T * T * robot.max_accel[j]) / kLimitTarget);
+    if (std::max(by_speed, by_accel) > stretch) {
+      stretch = std::max(by_speed, by_accel);
+      joint = j;
+    }
+  }
+  if (joint >= 0) {
+    warnings.push_back(std::string(what) + " takes " + number(T * stretch) + " s instead of " +
+                       number(T) + " s: joint " + std::to_string(joint + 1) +
+                       " would pass its limit at approach_speed_mm_s");
+  }
+  return T * stretch;
+}
+
+/// The trajectory's rows: the approach start (with approach_mm), the stroke's rows at the law's
+/// times with q, dq and ddq (at rest at both ends), and the retract end.
+void add_timed_rows(Trajectory& out, const Stroke& stroke, const Law& law, const Robot& robot,
+                    const Cell& cell, const TrajectoryOptions& options) {
+  const bool approach = options.approach_mm > 0;
+  const std::size_t K = stroke.rows.size();
+  std::vector<TrajectoryPoint>& rows = out.points;
+  double t0 = 0;
+  if (approach) {
+    const TrajectoryPoint& first = stroke.rows.front();
+    const Eigen::Isometry3d T = backed_off(first.T_base_tcp, options.approach_mm);
+    rows.push_back(row(Segment::approach, T,
+                       follow_line(robot, cell, first.q, first.T_base_tcp, T, "approach start")));
+    t0 = move_time(robot, options, rows.back().q, first.q, options.approach_mm, "the approach",
+                   out.warnings);
+  }
+  for (std::size_t k = 0; k < K; ++k) {
+    TrajectoryPoint p = stroke.rows[k];
+    const LawSample& x = law.g[law.knot_sample[k]];
+    p.t = t0 + x.t;
+    for (int j = 0; j < 6; ++j) {
+      p.dq[j] = x.d1[j] * x.v;
+      p.ddq[j] = x.d2[j] * x.v * x.v + x.d1[j] * x.a;
+    }
+    if (k == 0 || k + 1 == K) p.dq = p.ddq = Joints{};  // at rest
+    rows.push_back(p);
+  }
+  if (approach) {
+    const TrajectoryPoint& last = rows.back();
+    const Eigen::Isometry3d T = backed_off(last.T_base_tcp, options.approach_mm);
+    TrajectoryPoint end = row(Segment::retract, T,
+                              follow_line(robot, cell, last.q, last.T_base_tcp, T, "retract end"));
+    end.t = last.t + move_time(robot, options, last.q, end.q, options.approach_mm, "the retract",
+                               out.warnings);
+    rows.push_back(end);
+  }
+}
+
+// ---- slow-downs, where and by how much --------------------------------------------------------
+
+/// The stretches of the process segment where the law runs below the target speed, each with
+/// the joint and kind of limit of its tightest cap; row indices shifted by row_offset (the
+/// approach start row).
+std::vector<SlowDown> find_slowdowns(const Law& law, double speed, double s_start, double s_end,
+                                     std::size_t row_offset, std::size_t K) {
+  const std::vector<LawSample>& g = law.g;
+  std::vector<SlowDown> slowdowns;
+  for (std::size_t i = 0; i < g.size();) {
+    const bool slow = g[i].s >= s_start && g[i].s <= s_end && g[i].v < speed * (1 - 1e-3);
+    if (!slow) {
+      ++i;
+      continue;
+    }
+    SlowDown sd;
+    std::size_t lowest = i, binding = i;
+    std::size_t j = i;
+    for (; j < g.size() && g[j].s <= s_end && g[j].v < speed * (1 - 1e-3); ++j) {
+      if (g[j].v < g[lowest].v) lowest = j;
+      if (g[j].cap * g[j].extra < g[binding].cap * g[binding].extra) binding = j;
+    }
+    sd.from_mm = g[i].s - s_start;
+    sd.to_mm = g[j - 1].s - s_start;
+    sd.first_row = row_offset + g[i].interval;
+    sd.last_row = row_offset + std::min(K - 1, g[j - 1].interval + 1);
+    sd.min_speed_mm_s = g[lowest].v;
+    sd.joint = g[binding].cap_joint + 1;
+    sd.limit = g[binding].cap_is_accel ? "acceleration" : "speed";
+    slowdowns.push_back(sd);
+    i = j;
+  }
+  return slowdowns;
+}
+
+std::string slowdown_warning(const SlowDown& sd, double speed) {
+  return "slowed to " + number(sd.min_speed_mm_s) + " mm/s (" +
+         number(100 * sd.min_speed_mm_s / speed) + " % of " + number(speed) + ") from " +
+         number(sd.from_mm) + " to " + number(sd.to_mm) + " mm after P0 (rows " +
+         std::to_string(sd.first_row) + " to " + std::to_string(sd.last_row) + "): joint " +
+         std::to_string(sd.joint) + " " + sd.limit + " limit";
+}
+
+// ---- measures on the interpolated reference ---------------------------------------------------
+
+Eigen::Vector3d reference_tcp(const Trajectory& trajectory, const Robot& robot, const Cell& cell,
+                              double t) {
+  return (forward_kinematics(robot, interpolate_joints(trajectory, t).q) * cell.T_flange_tcp)
+      .translation();
+}
+
+/// TCP speed at 1 kHz over the process segment (rows first_row to last_row): its mean, slowest
+/// and fastest interval.
+void measure_tcp_speed(Trajectory& out, const Robot& robot, const Cell& cell,
+                       std::size_t first_row, std::size_t last_row) {
+  const double t_a = out.points[first_row].t, t_b = out.points[last_row].t;
+  const int samples = std::max(1, int(std::ceil((t_b - t_a) / kSampleS - 1e-9)));
+  Eigen::Vector3d previous = reference_tcp(out, robot, cell, t_a);
+  double length = 0, slowest = std::numeric_limits<double>::infinity(), fastest = 0;
+  for (int k = 1; k <= samples; ++k) {
+    const double ta = t_a + (k - 1) * kSampleS;
+    const double tb = std::min(t_b, t_a + k * kSampleS);
+    const Eigen::Vector3d p = reference_tcp(out, robot, cell, tb);
+    const double d = (p - previous).norm();
+    length += d;
+    if (tb > ta) {
+      slowest = std::min(slowest, d / (tb - ta));
+      fastest = std::max(fastest, d / (tb - ta));
+    }
+    previous = p;
+  }
+  out.tcp_speed_mm_s = out.duration_s > 0 ? length / out.duration_s : 0;
+  out.tcp_speed_min_mm_s = std::isfinite(slowest) ? slowest : 0;
+  out.tcp_speed_max_mm_s = fastest;
+}
+
+/// Joint speed and acceleration ratios over the whole motion, at 1 kHz and at the rows.
+void measure_joint_ratios(Trajectory& out, const Robot& robot) {
+  auto ratios = [&](const JointReference& r) {
+    for (int j = 0; j < 6; ++j) {
+      out.max_joint_speed_ratio =
+          std::max(out.max_joint_speed_ratio, std::abs(r.dq[j]) / robot.max_speed[j]);
+      out.max_joint_accel_ratio =
+          std::max(out.max_joint_accel_ratio, std::abs(r.ddq[j]) / robot.max_accel[j]);
+    }
+  };
+  const long ticks = long(std::ceil(out.total_s / kSampleS));
+  for (long k = 0; k <= ticks; ++k) {
+    ratios(interpolate_joints(out, std::min(out.total_s, k * kSampleS)));
+  }
+  for (const TrajectoryPoint& p : out.points) ratios(JointReference{p.q, p.dq, p.ddq});
+}
+
+/// Distance of the reference TCP from the programs' straight moves between process rows.
+void measure_chord_deviation(Trajectory& out, const Robot& robot, const Cell& cell,
+                             std::size_t first_row, std::size_t last_row) {
+  const std::vector<TrajectoryPoint>& rows = out.points;
+  for (std::size_t k = first_row; k < last_row; ++k) {
+    const Eigen::Vector3d a = rows[k].T_base_tcp.translation();
+    const Eigen::Vector3d b = rows[k + 1].T_base_tcp.translation();
+    const Eigen::Vector3d ab = b - a;
+    for (int m = 1; m < 8; ++m) {
+      const double t = rows[k].t + (rows[k + 1].t - rows[k].t) * m / 8;
+      const Eigen::Vector3d p = reference_tcp(out, robot, cell, t);
+      const double f = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      out.max_chord_deviation_mm = std::max(out.max_chord_deviation_mm, (p - (a + f * ab)).norm());
+    }
+  }
+}
 
 }  // namespace
 
@@ -347,19 +805,8 @@ Trajectory plan_trajectory(const JointPath& path, const Robot& robot, const Cell
     throw std::runtime_error("the joint path has " + std::to_string(n) + " joint rows but " +
                              std::to_string(path.T_base_tcp.size()) + " poses");
   }
-  const std::vector<Eigen::Isometry3d>& P = path.T_base_tcp;
-  auto wrap_index = [n](long i) { return int(((i % n) + n) % n); };
-  auto chord = [&](long i) {  // loop interval i: P[i] -> P[i + 1], indices modulo n
-    return (P[wrap_index(i + 1)].translation() - P[wrap_index(i)].translation()).norm();
-  };
-  double loop_mm = 0;
-  for (int i = 0; i < n; ++i) {
-    if (!(chord(i) > 0)) {
-      throw std::runtime_error("process points " + std::to_string(i) + " and " +
-                               std::to_string((i + 1) % n) + " coincide");
-    }
-    loop_mm += chord(i);
-  }
+  Loop loop{path.T_base_tcp, path.q, n};
+  const double loop_mm = loop_length(loop);
   if (options.overlap_mm >= loop_mm) {
     throw std::runtime_error("overlap_mm = " + number(options.overlap_mm) +
                              " is not shorter than the loop (" + number(loop_mm) + " mm)");
@@ -374,351 +821,38 @@ Trajectory plan_trajectory(const JointPath& path, const Robot& robot, const Cell
                              number(loop_mm) + " mm); raise trajectory.ramp_accel_mm_s2");
   }
 
-  // ---- rows of the main stroke: run-up, loop, overlap, run-out ----
-  // Closing the loop: the joints at P0 after one turn, and each joint's whole turns since P0.
-  const Joints q_closing =
-      follow_line(robot, cell, path.q[n - 1], P[n - 1], P[0], "closing the loop");
-  Joints turn{};
-  for (int j = 0; j < 6; ++j) {
-    const double turns = std::round((q_closing[j] - path.q[0][j]) / (2 * kPi));
-    if (std::abs(q_closing[j] - path.q[0][j] - 2 * kPi * turns) > 1e-6) {
-      throw std::runtime_error("closing the loop: joint " + std::to_string(j + 1) + " returns to P0 at " +
-                               number(q_closing[j] * kRadToDeg) + " deg, not a whole turn from " +
-                               number(path.q[0][j] * kRadToDeg) + " deg (the branch changed)");
-    }
-    turn[j] = 2 * kPi * turns;
-  }
-  // The loop unrolled: point i (any integer) with the joint turns of the laps between.
-  auto unrolled = [&](long i) {
-    const long lap = i >= 0 ? i / n : -((-i + n - 1) / n);
-    Joints q = path.q[wrap_index(i)];
-    for (int j = 0; j < 6; ++j) q[j] += double(lap) * turn[j];
-    return q;
-  };
+  const Joints q_closing = closing_joints(loop, robot, cell);
+  const Stroke stroke = build_stroke(loop, q_closing, robot, cell, options, ramp_wanted);
 
-  std::vector<TrajectoryPoint> stroke;  // R0 .. R1
-  // Run-up: whole chords back from P0 until the ramp fits.
-  long first = 0;
-  double run_up = 0;
-  while (run_up < ramp_wanted) run_up += chord(--first);
-  for (long i = first; i < 0; ++i) {
-    stroke.push_back(row(Segment::approach, P[wrap_index(i)], unrolled(i)));
-    check_limits(robot, stroke.back().q, "the run-up before P0 (row at loop point " +
-                                             std::to_string(wrap_index(i)) + ")");
-  }
-  const std::size_t first_process = stroke.size();
-  for (long i = 0; i < n; ++i) stroke.push_back(row(Segment::process, P[i], unrolled(i)));
-  stroke.push_back(row(Segment::process, P[0], q_closing));
-  // Overlap: whole chords past P0, the last one cut so the overlap is exactly overlap_mm.
-  long at = n;  // unrolled index of the last process row, or of the chord it lies on
-  double cut = 0;  // fraction of chord `at` covered by the last process row (0: on point `at`)
-  for (double remaining = options.overlap_mm; remaining > 1e-9;) {
-    const double length = chord(at);
-    if (remaining >= length - 1e-9) {
-      ++at;
-      stroke.push_back(row(Segment::process, P[wrap_index(at)], unrolled(at)));
-      remaining -= length;
-    } else {
-      cut = remaining / length;
-      const Eigen::Isometry3d T = interpolate_pose(P[wrap_index(at)], P[wrap_index(at + 1)], cut);
-      stroke.push_back(row(Segment::process, T,
-                           follow_line(robot, cell, stroke.back().q, stroke.back().T_base_tcp, T,
-                                       "overlap")));
-      remaining = 0;
-    }
-  }
-  const std::size_t last_process = stroke.size() - 1;
-  // Run-out: on along the loop until the ramp fits.
-  double run_out = cut > 0 ? (1 - cut) * chord(at) : 0;
-  if (cut > 0) {
-    ++at;
-    stroke.push_back(row(Segment::retract, P[wrap_index(at)], unrolled(at)));
-  }
-  while (run_out < ramp_wanted) {
-    run_out += chord(at);
-    ++at;
-    stroke.push_back(row(Segment::retract, P[wrap_index(at)], unrolled(at)));
-    check_limits(robot, stroke.back().q, "the run-out after the last process row (row at loop point " +
-                                             std::to_string(wrap_index(at)) + ")");
-  }
-
-  // ---- geometry: Q(s) over the stroke ----
-  const std::size_t K = stroke.size();
-  std::vector<double> s(K, 0.0);
-  for (std::size_t k = 1; k < K; ++k) {
-    s[k] = s[k - 1] + (stroke[k].T_base_tcp.translation() - stroke[k - 1].T_base_tcp.translation()).norm();
-    if (!(s[k] > s[k - 1])) {
-      throw std::runtime_error("rows " + std::to_string(k - 1) + " and " + std::to_string(k) +
-                               " of the loop coincide");
-    }
-  }
+  // Geometry: Q(s) over the stroke.
+  const std::size_t K = stroke.rows.size();
+  const std::vector<double> s = arc_lengths(stroke.rows);
   std::vector<Joints> knots_q(K);
-  for (std::size_t k = 0; k < K; ++k) knots_q[k] = stroke[k].q;
+  for (std::size_t k = 0; k < K; ++k) knots_q[k] = stroke.rows[k].q;
   const JointSpline spline(s, knots_q);
-  const double s_start = s[first_process], s_end = s[last_process], L = s.back();
+  const double s_start = s[stroke.first_process], s_end = s[stroke.last_process];
 
-  // ---- time law ----
-  Law law;
-  std::vector<LawSample>& g = law.g;
-  for (std::size_t k = 0; k + 1 < K; ++k) {
-    for (int m = 0; m < kGridPerInterval; ++m) {
-      LawSample sample;
-      sample.s = s[k] + (s[k + 1] - s[k]) * m / kGridPerInterval;
-      sample.interval = k;
-      g.push_back(sample);
-    }
-  }
-  {
-    LawSample last;
-    last.s = L;
-    last.interval = K - 2;
-    g.push_back(last);
-  }
-  std::vector<std::size_t> knot_sample(K);  // grid index of each row
-  for (std::size_t k = 0; k < K; ++k) knot_sample[k] = std::min(g.size() - 1, k * kGridPerInterval);
-  for (LawSample& sample : g) {
-    Joints q;
-    spline.evaluate(sample.interval, sample.s, q, sample.d1, sample.d2);
-    sample.cap = speed;
-    for (int j = 0; j < 6; ++j) {
-      const double by_speed = kLimitTarget * robot.max_speed[j] / std::abs(sample.d1[j]);
-      const double by_accel = std::sqrt(kLimitTarget * robot.max_accel[j] / std::abs(sample.d2[j]));
-      if (by_speed < sample.cap) {
-        sample.cap = by_speed;
-        sample.cap_joint = j;
-        sample.cap_is_accel = false;
-      }
-      if (by_accel < sample.cap) {
-        sample.cap = by_accel;
-        sample.cap_joint = j;
-        sample.cap_is_accel = true;
-      }
-    }
-  }
-  const double reach = ramp_wanted / 2;  // how far a slow-down blends out on either side
-  double c_up = speed, c_down = speed;
   Trajectory out;
-  for (int pass = 0;; ++pass) {
-    std::vector<double> cap(g.size());
-    for (std::size_t i = 0; i < g.size(); ++i) cap[i] = std::min(speed, g[i].cap) * g[i].extra;
-    // The ramps run at one speed each: the lowest cap from the stroke's end to two reaches past
-    // the ramp, which keeps the smoothed law flat over the whole ramp.
-    c_up = c_down = speed;
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      if (g[i].s <= s_start + 3 * reach) c_up = std::min(c_up, cap[i]);
-      if (g[i].s >= s_end - 3 * reach) c_down = std::min(c_down, cap[i]);
-    }
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      if (g[i].s <= s_start + 2 * reach) cap[i] = std::min(cap[i], c_up);
-      if (g[i].s >= s_end - 2 * reach) cap[i] = std::min(cap[i], c_down);
-    }
-    std::vector<double> v = box(g, box(g, erode(g, cap, reach), reach / 2), reach / 2);
-    // Ramps: (1 - cos) from rest to c_up over [0, s_start] and back to rest over [s_end, L].
-    const double T_up = 2 * s_start / c_up, T_down = 2 * (L - s_end) / c_down;
-    law.ramp_up_s = T_up;
-    double t_middle = T_up;
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      LawSample& x = g[i];
-      if (x.s <= s_start) {
-        x.t = ramp_time(x.s, c_up, s_start);
-        x.v = c_up / 2 * (1 - std::cos(kPi * x.t / T_up));
-        x.a = c_up * kPi / (2 * T_up) * std::sin(kPi * x.t / T_up);
-      } else if (x.s < s_end) {
-        const double v0 = g[i - 1].s <= s_start ? c_up : v[i - 1], v1 = v[i];
-        const double ds = x.s - g[i - 1].s;
-        t_middle += std::abs(v1 - v0) > 1e-12 * v0 ? ds * std::log(v1 / v0) / (v1 - v0)
-                                                    : 2 * ds / (v0 + v1);
-        x.t = t_middle;
-        x.v = v1;
-        const double vr = g[i + 1].s >= s_end ? c_down : v[i + 1];
-        x.a = x.v * (vr - v0) / (g[i + 1].s - g[i - 1].s);
-      } else {
-        if (g[i - 1].s < s_end) {  // the first sample at or past s_end closes the middle
-          const double v0 = g[i - 1].s <= s_start ? c_up : v[i - 1];
-          const double ds = s_end - g[i - 1].s;
-          t_middle += std::abs(c_down - v0) > 1e-12 * v0
-                          ? ds * std::log(c_down / v0) / (c_down - v0)
-                          : 2 * ds / (v0 + c_down);
-        }
-        // Mirror of the run-up, measured back from the end.
-        const double back = ramp_time(L - x.s, c_down, L - s_end);
-        x.t = t_middle + T_down - back;
-        x.v = c_down / 2 * (1 - std::cos(kPi * back / T_down));
-        x.a = -c_down * kPi / (2 * T_down) * std::sin(kPi * back / T_down);
-      }
-    }
-    // Check the limits on the grid; tighten where they break.
-    bool within = true;
-    out.required_joint_speed_ratio = out.required_joint_accel_ratio = 0;
-    for (LawSample& x : g) {
-      double rv = 0, ra = 0;
-      for (int j = 0; j < 6; ++j) {
-        rv = std::max(rv, std::abs(x.d1[j] * x.v) / robot.max_speed[j]);
-        ra = std::max(ra, std::abs(x.d2[j] * x.v * x.v + x.d1[j] * x.a) / robot.max_accel[j]);
-        if (x.s >= s_start && x.s <= s_end) {
-          out.required_joint_speed_ratio = std::max(
-              out.required_joint_speed_ratio, std::abs(x.d1[j] * speed) / robot.max_speed[j]);
-          out.required_joint_accel_ratio = std::max(
-              out.required_joint_accel_ratio, std::abs(x.d2[j] * speed * speed) / robot.max_accel[j]);
-        }
-      }
-      if (rv > 1 + kRatioSlack || ra > 1 + kRatioSlack) {
-        within = false;
-        x.extra *= 0.98 * std::min(rv > 1 ? 1 / rv : 1.0, ra > 1 ? 1 / std::sqrt(ra) : 1.0);
-      }
-    }
-    if (within) break;
-    if (pass + 1 == kMaxLimitPasses) {
-      out.warnings.push_back("the slow-down did not bring every joint within its limits in " +
-                             std::to_string(kMaxLimitPasses) + " passes; see the joint ratios");
-      break;
-    }
-  }
+  const Law law = plan_law(s, spline, robot, speed, s_start, s_end, ramp_wanted, out.warnings);
+  out.required_joint_speed_ratio = law.required_speed_ratio;
+  out.required_joint_accel_ratio = law.required_accel_ratio;
 
-  // ---- rows with times and derivatives ----
-  const bool approach = options.approach_mm > 0;
-  std::vector<TrajectoryPoint>& rows = out.points;
-  // Rest-to-rest time of a straight move at `v`, stretched where a joint would break a limit.
-  auto move_time = [&](const Joints& qa, const Joints& qb, double distance, const char* what) {
-    double T = distance / options.approach_speed_mm_s;
-    double stretch = 1;
-    int joint = -1;
-    for (int j = 0; j < 6; ++j) {
-      const double dq = std::abs(qb[j] - qa[j]);
-      const double by_speed = kQuinticPeakSpeed * dq / (T * robot.max_speed[j]) / kLimitTarget;
-      const double by_accel =
-          std::sqrt(kQuinticPeakAccel * dq / (T * T * robot.max_accel[j]) / kLimitTarget);
-      if (std::max(by_speed, by_accel) > stretch) {
-        stretch = std::max(by_speed, by_accel);
-        joint = j;
-      }
-    }
-    if (joint >= 0) {
-      out.warnings.push_back(std::string(what) + " takes " + number(T * stretch) + " s instead of " +
-                             number(T) + " s: joint " + std::to_string(joint + 1) +
-                             " would pass its limit at approach_speed_mm_s");
-    }
-    return T * stretch;
-  };
-  double t0 = 0;
-  const std::size_t row_offset = approach ? 1 : 0;
-  if (approach) {
-    const Eigen::Isometry3d T = backed_off(stroke.front().T_base_tcp, options.approach_mm);
-    rows.push_back(row(Segment::approach, T,
-                       follow_line(robot, cell, stroke.front().q, stroke.front().T_base_tcp, T,
-                                   "approach start")));
-    t0 = move_time(rows.back().q, stroke.front().q, options.approach_mm, "the approach");
-  }
-  for (std::size_t k = 0; k < K; ++k) {
-    TrajectoryPoint p = stroke[k];
-    const LawSample& x = g[knot_sample[k]];
-    p.t = t0 + x.t;
-    for (int j = 0; j < 6; ++j) {
-      p.dq[j] = x.d1[j] * x.v;
-      p.ddq[j] = x.d2[j] * x.v * x.v + x.d1[j] * x.a;
-    }
-    if (k == 0 || k + 1 == K) p.dq = p.ddq = Joints{};  // at rest
-    rows.push_back(p);
-  }
-  if (approach) {
-    const TrajectoryPoint& last = rows.back();
-    const Eigen::Isometry3d T = backed_off(last.T_base_tcp, options.approach_mm);
-    TrajectoryPoint end =
-        row(Segment::retract, T, follow_line(robot, cell, last.q, last.T_base_tcp, T, "retract end"));
-    end.t = last.t + move_time(last.q, end.q, options.approach_mm, "the retract");
-    rows.push_back(end);
-  }
-  const std::size_t first_row = row_offset + first_process, last_row = row_offset + last_process;
-  out.duration_s = rows[last_row].t - rows[first_row].t;
-  out.total_s = rows.back().t;
+  add_timed_rows(out, stroke, law, robot, cell, options);
+  const std::size_t row_offset = options.approach_mm > 0 ? 1 : 0;  // the approach start row
+  const std::size_t first_row = row_offset + stroke.first_process;
+  const std::size_t last_row = row_offset + stroke.last_process;
+  out.duration_s = out.points[last_row].t - out.points[first_row].t;
+  out.total_s = out.points.back().t;
   out.target_speed_mm_s = speed;
-  out.ramp_mm = std::min(run_up, run_out);
+  out.ramp_mm = std::min(stroke.run_up, stroke.run_out);
   out.ramp_s = law.ramp_up_s;
 
-  // ---- slow-downs, where and by how much ----
-  for (std::size_t i = 0; i < g.size();) {
-    const bool slow = g[i].s >= s_start && g[i].s <= s_end && g[i].v < speed * (1 - 1e-3);
-    if (!slow) {
-      ++i;
-      continue;
-    }
-    SlowDown sd;
-    std::size_t lowest = i, binding = i;
-    std::size_t j = i;
-    for (; j < g.size() && g[j].s <= s_end && g[j].v < speed * (1 - 1e-3); ++j) {
-      if (g[j].v < g[lowest].v) lowest = j;
-      if (g[j].cap * g[j].extra < g[binding].cap * g[binding].extra) binding = j;
-    }
-    sd.from_mm = g[i].s - s_start;
-    sd.to_mm = g[j - 1].s - s_start;
-    sd.first_row = row_offset + g[i].interval;
-    sd.last_row = row_offset + std::min(K - 1, g[j - 1].interval + 1);
-    sd.min_speed_mm_s = g[lowest].v;
-    sd.joint = g[binding].cap_joint + 1;
-    sd.limit = g[binding].cap_is_accel ? "acceleration" : "speed";
-    out.slowdowns.push_back(sd);
-    i = j;
-  }
-  for (const SlowDown& sd : out.slowdowns) {
-    out.warnings.push_back("slowed to " + number(sd.min_speed_mm_s) + " mm/s (" +
-                           number(100 * sd.min_speed_mm_s / speed) + " % of " + number(speed) +
-                           ") from " + number(sd.from_mm) + " to " + number(sd.to_mm) +
-                           " mm after P0 (rows " + std::to_string(sd.first_row) + " to " +
-                           std::to_string(sd.last_row) + "): joint " + std::to_string(sd.joint) +
-                           " " + sd.limit + " limit");
-  }
+  out.slowdowns = find_slowdowns(law, speed, s_start, s_end, row_offset, K);
+  for (const SlowDown& sd : out.slowdowns) out.warnings.push_back(slowdown_warning(sd, speed));
 
-  // ---- measures on the interpolated reference ----
-  // TCP speed at 1 kHz over the process segment.
-  const double t_a = rows[first_row].t, t_b = rows[last_row].t;
-  const int samples = std::max(1, int(std::ceil((t_b - t_a) / kSampleS - 1e-9)));
-  auto tcp_at = [&](double t) -> Eigen::Vector3d {
-    return (forward_kinematics(robot, interpolate_joints(out, t).q) * cell.T_flange_tcp)
-        .translation();
-  };
-  Eigen::Vector3d previous = tcp_at(t_a);
-  double length = 0, slowest = std::numeric_limits<double>::infinity(), fastest = 0;
-  for (int k = 1; k <= samples; ++k) {
-    const double ta = t_a + (k - 1) * kSampleS;
-    const double tb = std::min(t_b, t_a + k * kSampleS);
-    const Eigen::Vector3d p = tcp_at(tb);
-    const double d = (p - previous).norm();
-    length += d;
-    if (tb > ta) {
-      slowest = std::min(slowest, d / (tb - ta));
-      fastest = std::max(fastest, d / (tb - ta));
-    }
-    previous = p;
-  }
-  out.tcp_speed_mm_s = out.duration_s > 0 ? length / out.duration_s : 0;
-  out.tcp_speed_min_mm_s = std::isfinite(slowest) ? slowest : 0;
-  out.tcp_speed_max_mm_s = fastest;
-
-  // Joint ratios over the whole motion, at 1 kHz and at the rows.
-  auto ratios = [&](const JointReference& r) {
-    for (int j = 0; j < 6; ++j) {
-      out.max_joint_speed_ratio =
-          std::max(out.max_joint_speed_ratio, std::abs(r.dq[j]) / robot.max_speed[j]);
-      out.max_joint_accel_ratio =
-          std::max(out.max_joint_accel_ratio, std::abs(r.ddq[j]) / robot.max_accel[j]);
-    }
-  };
-  const long ticks = long(std::ceil(out.total_s / kSampleS));
-  for (long k = 0; k <= ticks; ++k) ratios(interpolate_joints(out, std::min(out.total_s, k * kSampleS)));
-  for (const TrajectoryPoint& p : rows) ratios(JointReference{p.q, p.dq, p.ddq});
-
-  // Distance of the reference TCP from the programs' straight moves between process rows.
-  for (std::size_t k = first_row; k < last_row; ++k) {
-    const Eigen::Vector3d a = rows[k].T_base_tcp.translation(), b = rows[k + 1].T_base_tcp.translation();
-    const Eigen::Vector3d ab = b - a;
-    for (int m = 1; m < 8; ++m) {
-      const double t = rows[k].t + (rows[k + 1].t - rows[k].t) * m / 8;
-      const Eigen::Vector3d p = tcp_at(t);
-      const double f = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      out.max_chord_deviation_mm = std::max(out.max_chord_deviation_mm, (p - (a + f * ab)).norm());
-    }
-  }
-
+  measure_tcp_speed(out, robot, cell, first_row, last_row);
+  measure_joint_ratios(out, robot);
+  measure_chord_deviation(out, robot, cell, first_row, last_row);
   if (out.max_joint_speed_ratio > 1 + 1e-6) {
     out.warnings.push_back("a joint needs " + number(out.max_joint_speed_ratio) +
                            " x its speed limit");
