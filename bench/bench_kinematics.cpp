@@ -16,12 +16,14 @@
 #include <vector>
 
 #include "solepath/kinematics/robot.hpp"
-#include "solepath/kinematics/rotation.hpp"
 #include "solepath/kinematics/stages.hpp"
+// The baseline's ZYZ wrist extraction: a test helper, not part of the library.
+#include "../tests/kinematics/test_rotations.hpp"
 
 namespace {
 
 using namespace solepath::kinematics;
+using solepath::test::to_zyz;
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180;
 

@@ -184,17 +184,6 @@ Joints RigidBodyModel::forward_dynamics(const Joints& q, const Joints& dq, const
   return out;
 }
 
-std::array<Eigen::Isometry3d, 6> RigidBodyModel::link_frames(const Joints& q) const {
-  const Chain c = chain(q);
-  std::array<Eigen::Isometry3d, 6> frames;
-  for (int i = 0; i < 6; ++i) {
-    frames[i] = Eigen::Isometry3d::Identity();
-    frames[i].linear() = c.R[i];
-    frames[i].translation() = c.o[i] / kMmToM;
-  }
-  return frames;
-}
-
 }  // namespace solepath::kinematics::detail
 
 namespace solepath::kinematics {

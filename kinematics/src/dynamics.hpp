@@ -26,9 +26,6 @@ class RigidBodyModel {
   /// Joint accelerations for torques u: M(q)^-1 (u - C(q, dq) dq - g(q)).
   Joints forward_dynamics(const Joints& q, const Joints& dq, const Joints& u) const;
 
-  /// Pose of every link frame (docs: LinkInertia) in the base frame, translations in mm; for tests.
-  std::array<Eigen::Isometry3d, 6> link_frames(const Joints& q) const;
-
  private:
   struct Chain {
     std::array<Eigen::Matrix3d, 6> R;   // link frames' rotations

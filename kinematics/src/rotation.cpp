@@ -14,8 +14,8 @@ namespace solepath::kinematics {
 
 namespace {
 
-// Below this |cos b| (ZYX) or |sin theta| (ZYZ) the first and last axes coincide to rounding, and
-// the split between them is a convention (everything into the first angle).
+// Below this |cos b| the first and last axes coincide to rounding, and the split between them is
+// a convention (everything into the first angle).
 constexpr double kGimbalEpsilon = 1e-12;
 
 Eigen::Matrix3d rot_x(double angle) {
@@ -47,31 +47,6 @@ Eigen::Vector3d to_zyx(const Eigen::Matrix3d& R) {
   const Eigen::Matrix3d residual = rot_y(b).transpose() * rot_z(a).transpose() * R;  // = Rx(c)
   const double c = std::atan2(residual(2, 1), residual(1, 1));
   return {a, b, c};
-}
-
-Eigen::Matrix3d from_zyz(const Eigen::Vector3d& phi_theta_psi) {
-  return rot_z(phi_theta_psi[0]) * rot_y(phi_theta_psi[1]) * rot_z(phi_theta_psi[2]);
-}
-
-Eigen::Vector3d to_zyz(const Eigen::Matrix3d& R) {
-  // Third column of Rz(phi) Ry(theta) Rz(psi) is (cos phi sin theta, sin phi sin theta, cos theta);
-  // theta in [0, pi] (the paper's branch, PAPER.md step 3).
-  const double sin_theta = std::hypot(R(0, 2), R(1, 2));
-  const double theta = std::atan2(sin_theta, R(2, 2));
-  if (sin_theta < kGimbalEpsilon) {
-    if (R(2, 2) > 0) {
-      // theta = 0: R = Rz(phi + psi).
-      return {std::atan2(R(1, 0), R(0, 0)), theta, 0.0};
-    }
-    // theta = pi: R = Rz(phi) Ry(pi) Rz(psi) has R(0,0) = -cos(phi - psi), R(1,0) = -sin(phi -
-    // psi).
-    return {std::atan2(-R(1, 0), -R(0, 0)), theta, 0.0};
-  }
-  const double phi = std::atan2(R(1, 2), R(0, 2));
-  const Eigen::Matrix3d residual =
-      rot_y(theta).transpose() * rot_z(phi).transpose() * R;  // = Rz(psi)
-  const double psi = std::atan2(residual(1, 0), residual(0, 0));
-  return {phi, theta, psi};
 }
 
 Eigen::Quaterniond to_quaternion(const Eigen::Matrix3d& R) {
@@ -106,16 +81,6 @@ Eigen::Vector3d to_rotation_vector(const Eigen::Matrix3d& R) {
   }
   const double angle = 2.0 * std::atan2(sin_half, q.w());
   return q.vec() * (angle / sin_half);
-}
-
-Eigen::Matrix3d from_rotation_vector(const Eigen::Vector3d& r) {
-  const double angle = r.norm();
-  // sin(angle / 2) / angle, with its Taylor series where the division would lose digits.
-  const double sinc_half = angle < 1e-6 ? 0.5 - angle * angle / 48.0 : std::sin(angle / 2) / angle;
-  Eigen::Quaterniond q(std::cos(angle / 2), sinc_half * r.x(), sinc_half * r.y(),
-                       sinc_half * r.z());
-  q.normalize();
-  return q.toRotationMatrix();
 }
 
 double rotation_angle_between(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B) {

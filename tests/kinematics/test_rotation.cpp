@@ -5,11 +5,15 @@
 
 #include "solepath/kinematics/rotation.hpp"
 #include "test_common.hpp"
+#include "test_rotations.hpp"
 
 namespace solepath::kinematics {
 namespace {
 
 using solepath::test::angle_difference;
+using solepath::test::from_rotation_vector;
+using solepath::test::from_zyz;
+using solepath::test::to_zyz;
 namespace tol = solepath::test::tol;
 constexpr double pi = std::numbers::pi;
 

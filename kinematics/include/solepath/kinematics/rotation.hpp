@@ -12,16 +12,11 @@ Eigen::Matrix3d from_zyx(const Eigen::Vector3d& abc);
 /// Inverse of from_zyx; at b = +-90 deg puts everything into a (c = 0).
 Eigen::Vector3d to_zyx(const Eigen::Matrix3d& R);
 
-/// R = Rz(phi) Ry(theta) Rz(psi) (the seed paper's ZYZ Euler angles).
-Eigen::Matrix3d from_zyz(const Eigen::Vector3d& phi_theta_psi);
-Eigen::Vector3d to_zyz(const Eigen::Matrix3d& R);
-
 /// Unit quaternion with w >= 0.
 Eigen::Quaterniond to_quaternion(const Eigen::Matrix3d& R);
 
-/// Rotation vector (axis * angle, |r| <= pi) and back; stable near 0 and near pi.
+/// Rotation vector (axis * angle, |r| <= pi); stable near 0 and near pi.
 Eigen::Vector3d to_rotation_vector(const Eigen::Matrix3d& R);
-Eigen::Matrix3d from_rotation_vector(const Eigen::Vector3d& r);
 
 /// Geodesic angle between two rotations, rad.
 double rotation_angle_between(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B);
