@@ -1,5 +1,5 @@
-// Kinematics benchmarks (issue 5): all 8 IK solutions of one pose (target: at most 0.25 us on the
-// project machine), FK of one joint vector, and the branch search of solve_ik over 1000 poses x
+// Kinematics benchmarks: all 8 IK solutions of one pose (target: at most 0.25 us on the project
+// machine), FK of one joint vector, and the branch search of solve_ik over 1000 poses x
 // 8 configurations x 36 spin samples (target: under 50 ms).
 //
 //   cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DSOLEPATH_BUILD_BENCH=ON
@@ -61,10 +61,11 @@ Robot ur5e_robot() {
   return robot;
 }
 
-/// The same-machine baseline: the foundation's first OPW inverse (kinematics/src/opw.cpp at commit
-/// a3de56d), a plain per-solution evaluation of the same closed form (std::atan2/acos/sin/cos per
-/// branch, Eigen rotations and the ZYZ extraction for the wrist). The load on a shared machine
-/// moves absolute figures by a factor of two or more; the ratio to this baseline does not.
+/// The same-machine baseline: the OPW inverse written plainly, one solution at a time, from the
+/// same closed form (std::atan2/acos/sin/cos per branch, Eigen rotations and the ZYZ extraction
+/// for the wrist), so the benchmark shows what the batched evaluation of opw.cpp gains. The load
+/// on a shared machine moves absolute figures by a factor of two or more; the ratio to this
+/// baseline does not.
 std::array<Joints, 8> plain_inverse(const Robot& robot, const Eigen::Isometry3d& T) {
   std::array<Joints, 8> solutions;
   Joints none;

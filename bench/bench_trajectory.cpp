@@ -1,4 +1,4 @@
-// Timing and tracking simulation of the paper case (issue 6): plan_trajectory, simulate_tracking
+// Timing and tracking simulation of the paper case: plan_trajectory, simulate_tracking
 // at 1 kHz, and the two together (target: under 0.2 s for about 15 s of motion).
 //
 // The paper case without the geometry stages: the true rim of samples/paper_sole (581.9 mm, the

@@ -15,7 +15,7 @@
 // The IK's two hot functions are compiled twice on x86-64, for the baseline and for x86-64-v3
 // (AVX2, FMA), and the loader picks the one the CPU runs (GCC/Clang function multiversioning):
 // all 8 OPW solutions take 0.31 us with the baseline code and 0.24 us with v3 on this project's
-// machine (bench/bench_kinematics.cpp; issue 5 asks 0.25). FMA rounds differently, so results
+// machine (bench/bench_kinematics.cpp; the target is 0.25). FMA rounds differently, so results
 // may differ in the last bits between CPUs, never between runs on one.
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define SOLEPATH_IK_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))

@@ -12,12 +12,13 @@
 // The inverse is derived from this model directly (law of cosines in the arm plane, ZYZ angles of
 // the wrist); it gives the paper's four arm and two wrist solutions.
 //
-// Speed (issue 5: all 8 solutions in at most 0.25 us): every angle is computed once and shared.
-// The sines and cosines the wrist needs (of m1 and of m2 + m3) come from the arm-plane geometry
-// by angle-sum identities, not from sin/cos calls, and the flipped wrist is the unflipped one
-// turned by half a turn, so the 8 solutions cost 2 + 2 x 3 + 4 x 3 inverse trigonometric calls,
-// and those run in three batches of independent ones, two lanes at a time (fast_atan2_n); each
-// divisor is inverted once; the function is compiled for x86-64-v3 too (SOLEPATH_IK_CLONES).
+// Speed (the target: all 8 solutions in at most 0.25 us, bench/bench_kinematics.cpp): every angle
+// is computed once and shared. The sines and cosines the wrist needs (of m1 and of m2 + m3) come
+// from the arm-plane geometry by angle-sum identities, not from sin/cos calls, and the flipped
+// wrist is the unflipped one turned by half a turn, so the 8 solutions cost 2 + 2 x 3 + 4 x 3
+// inverse trigonometric calls, and those run in three batches of independent ones, two lanes at
+// a time (fast_atan2_n); each divisor is inverted once; the function is compiled for x86-64-v3
+// too (SOLEPATH_IK_CLONES).
 #include <algorithm>
 #include <cmath>
 #include <limits>

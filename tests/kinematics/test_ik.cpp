@@ -328,7 +328,7 @@ TEST(SolveIk, OutOfReachPoseThrowsNamingItsIndex) {
   }
 }
 
-TEST(SolveIk, FailuresReadAsBeforeWhenCaughtAsRuntimeError) {
+TEST(SolveIk, CallersCatchingRuntimeErrorGetTheWholeMessage) {
   // Callers that catch std::runtime_error (the pipeline, placement) get the whole message.
   const Robot robot = solepath::test::paper_robot();
   auto poses = circle_poses({400, 0, 100}, 60, 146, false);
