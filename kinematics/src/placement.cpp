@@ -11,18 +11,20 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <iomanip>
 #include <limits>
 #include <numbers>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "branch.hpp"
+#include "number.hpp"
 
 namespace solepath::kinematics {
 
 namespace {
+
+using detail::number;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180;
@@ -37,12 +39,6 @@ constexpr int kScoredSpins = 12;      // spin samples per scored pose when the s
 constexpr int kRefined = 6;           // grid cells refined and solved in full
 constexpr int kRefineHalvings = 4;
 constexpr int kRefineBatches = 4;     // batches of kRefined cells tried while every one fails
-
-std::string number(double value) {
-  std::ostringstream out;
-  out << std::setprecision(6) << value;
-  return out.str();
-}
 
 struct Candidate {
   double r = 0, alpha = 0, theta = 0;

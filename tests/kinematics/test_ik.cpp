@@ -452,26 +452,21 @@ TEST(IkFailureMessage, NamesWhereTheFurthestBranchStopped) {
   IkFailureInfo info;
   info.pose_count = 117;
   info.max_step_deg = 7.5;
-  info.branch_end.reason = IkFailureReason::no_solution_on_branch;
-  info.branch_end.pose = 28;
-  info.branch_end.configuration = 1;
-  EXPECT_EQ(info.message(),
+  auto message_of = [&](const PoseFailure& branch_end) {
+    info.branch_end = branch_end;
+    return info.message();
+  };
+  using enum IkFailureReason;
+  EXPECT_EQ(message_of({.reason = no_solution_on_branch, .pose = 28, .configuration = 1}),
             "pose 28 (of 117) is not reached on any continuous branch: no solution of this "
             "configuration inside the limits and the wrist margin (the branch that got furthest "
             "is front/up/flip)");
-  info.branch_end.reason = IkFailureReason::step_too_large;
-  info.branch_end.joint = 5;
-  info.branch_end.step_rad = 12.5 * deg;
-  EXPECT_EQ(info.message(),
+  EXPECT_EQ(message_of({.reason = step_too_large, .pose = 28, .joint = 5, .configuration = 1,
+                        .step_rad = 12.5 * deg}),
             "pose 28 (of 117) is not reached on any continuous branch: step: every continuation "
             "inside the limits moves joint 6 by 12.5 deg or more, more than max_step_deg = 7.5 "
             "(the branch that got furthest is front/up/flip)");
-  info.branch_end = {};
-  info.branch_end.reason = IkFailureReason::closing_step;
-  info.branch_end.pose = 116;
-  info.branch_end.joint = 5;
-  info.branch_end.step_rad = 90 * deg;
-  EXPECT_EQ(info.message(),
+  EXPECT_EQ(message_of({.reason = closing_step, .pose = 116, .joint = 5, .step_rad = 90 * deg}),
             "closing the loop from pose 116 back to pose 0 fails on every continuous branch: the "
             "smallest closing step moves joint 6 by 90 deg (max_step_deg = 7.5) or leaves its "
             "range");
