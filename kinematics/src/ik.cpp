@@ -73,25 +73,23 @@ int centred_turn(double lower, double upper, double low, double high) {
 }
 
 /// What one call of solve_ik searches: the options turned into the search's units, the poses in
-/// the base frame with their spin samples, and which joints are wide. Fixed once built.
+/// the base frame with their spin samples, and which joints are wide. Fixed once built
+/// (make_problem).
 struct Problem {
-  Problem(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Robot& robot, const Cell& cell,
-          const IkOptions& options, Spin spin);
-
   const Robot& robot;
   const Cell& cell;
   const IkOptions& options;
-  int n = 0;                // poses
+  int n = 0;                 // poses
   bool free_spin = false;
-  int samples = 1;          // spin samples per pose (1 when the spin is fixed)
-  int states = 8;           // per pose: state = 8 * spin sample + configuration
-  double max_step = 0;      // rad
-  double margin = 0;        // wrist margin, rad
-  bool closes = false;      // a closed loop of two or more poses
-  bool cross_wrist = false; // no wrist margin: a branch may pass the wrist singularity
-  Eigen::Isometry3d T_tcp_flange;
-  std::vector<Eigen::Isometry3d> T_base_tcp;
-  detail::SpinGrid grid;
+  int samples = 1;           // spin samples per pose (1 when the spin is fixed)
+  int states = 8;            // per pose: state = 8 * spin sample + configuration
+  double max_step = 0;       // rad
+  double margin = 0;         // wrist margin, rad
+  bool closes = false;       // a closed loop of two or more poses
+  bool cross_wrist = false;  // no wrist margin: a branch may pass the wrist singularity
+  Eigen::Isometry3d T_tcp_flange = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Isometry3d> T_base_tcp{};
+  detail::SpinGrid grid{};
   std::array<bool, 6> wide{};  // joints with a turn or more of range (detail::wide_joint)
 
   /// The IK solutions of pose i turned to spin sample k.
@@ -104,21 +102,23 @@ struct Problem {
   }
 };
 
-Problem::Problem(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Robot& robot_,
-                 const Cell& cell_, const IkOptions& options_, Spin spin)
-    : robot(robot_), cell(cell_), options(options_), n(int(T_part_tcp.size())) {
-  free_spin = spin == Spin::free;
-  samples = free_spin ? options.spin_samples : 1;
-  states = samples * 8;
-  max_step = options.max_step_deg / kRadToDeg;
-  margin = options.wrist_margin_deg / kRadToDeg;
-  closes = options.closed && n > 1;
-  cross_wrist = options.wrist_margin_deg == 0;
-  T_tcp_flange = cell.T_flange_tcp.inverse();
-  T_base_tcp.resize(n);
-  for (int i = 0; i < n; ++i) T_base_tcp[i] = cell.T_base_part * T_part_tcp[i];
-  grid = detail::make_grid(T_base_tcp, samples, closes);
-  for (int j = 0; j < 6; ++j) wide[j] = detail::wide_joint(robot, j);
+Problem make_problem(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Robot& robot,
+                     const Cell& cell, const IkOptions& options, Spin spin) {
+  Problem p{.robot = robot, .cell = cell, .options = options};
+  p.n = int(T_part_tcp.size());
+  p.free_spin = spin == Spin::free;
+  p.samples = p.free_spin ? options.spin_samples : 1;
+  p.states = p.samples * 8;
+  p.max_step = options.max_step_deg / kRadToDeg;
+  p.margin = options.wrist_margin_deg / kRadToDeg;
+  p.closes = options.closed && p.n > 1;
+  p.cross_wrist = options.wrist_margin_deg == 0;
+  p.T_tcp_flange = cell.T_flange_tcp.inverse();
+  p.T_base_tcp.resize(p.n);
+  for (int i = 0; i < p.n; ++i) p.T_base_tcp[i] = cell.T_base_part * T_part_tcp[i];
+  p.grid = detail::make_grid(p.T_base_tcp, p.samples, p.closes);
+  for (int j = 0; j < 6; ++j) p.wide[j] = detail::wide_joint(robot, j);
+  return p;
 }
 
 // ---- the search, layer by layer ---------------------------------------------------------------
@@ -681,7 +681,7 @@ class BranchSearch {
  public:
   BranchSearch(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Robot& robot,
                const Cell& cell, const IkOptions& options, Spin spin)
-      : problem_(T_part_tcp, robot, cell, options, spin), search_(problem_) {}
+      : problem_(make_problem(T_part_tcp, robot, cell, options, spin)), search_(problem_) {}
 
   /// The path of the best route; throws IkFailure when there is none.
   JointPath solve();

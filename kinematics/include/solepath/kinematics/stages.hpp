@@ -1,6 +1,7 @@
 // The kinematic stages of the chain: ik, trajectory, simulate.
 // Each is a pure free function `Out f(const In&, const Options&)`; options validate() throws
-// std::invalid_argument naming the field; failure to serve valid input throws std::runtime_error.
+// std::invalid_argument naming the field; failure to serve valid input throws std::runtime_error
+// (solve_ik: IkFailure, derived from it, with the failure's fields).
 #pragma once
 
 #include "solepath/kinematics/robot.hpp"
