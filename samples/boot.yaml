@@ -1,5 +1,5 @@
 # The boot in ../shared/data/boot/ ("Boot" by inciprocal, CC BY 4.0; metres, tread along -y) on
-# the KUKA KR 6 R700 (issue 5): glue round the tread side's rim, the sole placed automatically.
+# the KUKA KR 6 R700: glue round the tread side's rim, the sole placed automatically.
 #   solepath run ../shared/data/boot/boot.obj -c samples/boot.yaml -o out
 # Measured (BootRim.JobFileServesEveryPointWithin5DegAndWritesThePrograms): 208 points, every
 # one on one branch, largest joint step 3.9 deg (the closing step 1.7 deg), the 30 mm x 150 mm
@@ -20,7 +20,7 @@ frames:
   # the wrist's steps stay within ik.max_step_deg (with 24 or 32 mm no place does at 300 mm).
   clear_body_mm: 48
 ik:
-  max_step_deg: 5       # issue 5's bound on every joint step, the closing one included
+  max_step_deg: 5       # the bound on every joint step, the closing one included
 cell:
   part_pose: auto       # placed by the search (docs/stages/ik.md)
   # The table 300 mm above the robot's base: 250, 300 and 350 mm serve the whole rim on one

@@ -64,9 +64,6 @@ bool is_known_format(std::string_view format) {
   return std::find(kFormats.begin(), kFormats.end(), format) != kFormats.end();
 }
 
-// The name validate() uses for a number in its messages.
-std::string number(double value) { return detail::message_number(value); }
-
 }  // namespace
 
 // ---- options ----------------------------------------------------------------------------------

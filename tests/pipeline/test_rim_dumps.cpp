@@ -86,7 +86,9 @@ TEST(RimDumps, SectionsOutlineInsetHitsAndPathAreInTheMeshFrame) {
   for (const io::PlyData* ply : {&hits, &path}) {
     for (std::size_t i = 0; i < ply->points.size(); i += 5) {
       ASSERT_LT(distance_to_mesh(file_mesh, ply->points[i]), tol::import_float32_mm) << "point " << i;
-      if (!ply->normals.empty()) ASSERT_GT(ply->normals[i].z(), 0.5) << "normal " << i;
+      if (!ply->normals.empty()) {
+        ASSERT_GT(ply->normals[i].z(), 0.5) << "normal " << i;
+      }
     }
   }
 }

@@ -10,11 +10,11 @@ resample:
   points: 146
 frames:
   method: surface
-  spin: fixed           # pinned until frames.spin: optimal lands (issue 5)
+  spin: fixed           # the paper fixes the spin by its tangent; the golden keeps that
 trajectory:
   sample_time_s: 0.1
 cell:
   # Toe along base +y, the sole's bottom at base z = 200: the part frame's origin is the top of the
-  # bonding surface, 20.993366241455078 mm (float32 in the STL) above the bottom. Pinned until
-  # cell.part_pose: auto (issue 5).
+  # bonding surface, 20.993366241455078 mm (float32 in the STL) above the bottom. Pinned, so the
+  # golden does not move with the automatic placement.
   part_pose: [300, 0, 220.99336624145508, 90, 0, 0]
