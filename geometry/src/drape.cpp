@@ -110,8 +110,8 @@ Eigen::Vector3d SurfacePatches::mean_normal(int face, const Eigen::Vector3d& poi
       while (u[ia] != a) ++ia;
       const bool same_direction = u[(ia + 1) % 3] == b;  // a -> b in both: wound against
       const double sign = same_direction ? -e.sign : e.sign;
-      const Eigen::Vector3d oriented = sign * area_normal(neighbour);
-      const bool crossed = oriented.dot(up) > 0 || (wall_facing && oriented.dot(*wall_facing) > 0);
+      const Eigen::Vector3d facing = sign * area_normal(neighbour);
+      const bool crossed = facing.dot(up) > 0 || (wall_facing && facing.dot(*wall_facing) > 0);
       if (!crossed) continue;  // faces away from the tool (and from a wall's ray)
       if (distance_to_triangle(point, V[u[0]], V[u[1]], V[u[2]]) > radius) continue;
       seen.insert(neighbour);
