@@ -1,6 +1,7 @@
 // Job files: YAML or JSON, converted to one JSON tree, then bound field by field to the options
-// structs. The list of keys is written once (bind_job) and serves reading, the effective config
-// and the unknown-key check alike.
+// structs. The keys are each struct's field table (visit_fields beside the struct) in the job's
+// section order (visit_sections); the same tables serve reading, the unknown-key check, the
+// derived fields, validation, the effective config and `solepath help config`.
 #include "solepath/pipeline/config.hpp"
 
 #include "stages/names.hpp"
