@@ -102,6 +102,33 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--threads", batch.threads, "files processed at once (0 = all cores)")
       ->check(CLI::NonNegativeNumber);
 
+  WatchRequest watch;
+  auto* watch_cmd = app.add_subcommand(
+      "watch", "process every mesh put into a folder, exactly once, with a job journal");
+  watch_cmd->add_option("in_dir", watch.in_dir, "the folder to watch")->required();
+  watch_cmd->add_option("-c,--config", watch.job, "job file (YAML or JSON)");
+  watch_cmd->add_option("--set", watch.overrides, "override an option: STAGE.KEY=VALUE (repeatable)");
+  watch_cmd->add_option("-o,--out", watch.out,
+                        "output folder: NAME-SHA8-CFG8/ per job, journal.sqlite, watch.log")
+      ->required();
+  watch_cmd->add_option("--robot", watch.robot, "robot preset name or YAML file");
+  watch_cmd->add_option("--workers", watch.workers, "jobs run at once")->capture_default_str();
+  watch_cmd->add_option("--settle-s", watch.settle_s,
+                        "a file not renamed in is taken once its size and time are this old")
+      ->capture_default_str();
+  watch_cmd->add_option("--max-bytes", watch.max_bytes, "larger files are refused")
+      ->capture_default_str();
+  watch_cmd->add_flag("--reprocess", watch.reprocess, "run files already done with this config again");
+  watch_cmd->add_option("--on-done", watch.on_done, "command run with each output folder as argument");
+
+  JobsRequest jobs;
+  auto* jobs_cmd = app.add_subcommand("jobs", "the watcher's journal: list, show ID, verify");
+  jobs_cmd->add_option("out", jobs.out, "the watcher's output folder")->required();
+  jobs_cmd->add_option("action", jobs.action, "show ID | verify (default: list)");
+  jobs_cmd->add_option("--status", jobs.status, "only jobs of this status");
+  jobs_cmd->add_option("--since", jobs.since, "only jobs seen at or after this ISO 8601 time (UTC)");
+  jobs_cmd->add_flag("--json", jobs.json, "one JSON array of objects");
+
   std::string validate_job_file;
   std::vector<std::string> validate_overrides;
   auto* validate_cmd = app.add_subcommand("validate", "parse and validate a job file; run nothing");
@@ -153,6 +180,9 @@ int main(int argc, char** argv) {
   if (stage_cmd->parsed()) return with_programs_guarded(stage.out, [&] { return run_stage(stage); });
   // run-batch: temporaries only (a sole's programs are complete once its run has finished).
   if (batch_cmd->parsed()) return run_batch(batch);
+  // watch: its own stop (signalfd), a requested stop exits 0.
+  if (watch_cmd->parsed()) return run_watch(watch);
+  if (jobs_cmd->parsed()) return jobs_command(jobs);
   if (validate_cmd->parsed()) return validate_job(validate_job_file, validate_overrides);
   if (sample_cmd->parsed()) return make_sample(sample);
   if (ik_cmd->parsed()) return solve_ik_command(ik);

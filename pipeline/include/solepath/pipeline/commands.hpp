@@ -51,6 +51,35 @@ struct BatchRequest {
 int run_batch(const BatchRequest& request);
 int validate_job(const std::string& job, const std::vector<std::string>& overrides);
 
+/// `watch IN_DIR -c JOB -o OUT_DIR`: processes every mesh that is or appears in IN_DIR, once,
+/// with a journal in OUT_DIR/journal.sqlite (docs/watch.md). Returns 0 after SIGINT or SIGTERM,
+/// 2 for a usage or configuration error, 3 when the folders cannot be used or another watcher
+/// holds IN_DIR.
+struct WatchRequest {
+  std::string in_dir;
+  std::optional<std::string> job;
+  std::vector<std::string> overrides;
+  std::string out;
+  std::optional<std::string> robot;
+  int workers = 1;
+  double settle_s = 2;
+  long long max_bytes = 1'000'000'000;
+  bool reprocess = false;
+  std::optional<std::string> on_done;   ///< run with the output folder as its argument
+};
+int run_watch(const WatchRequest& request);
+
+/// `jobs OUT_DIR [--status S] [--since TIME] [--json]`, `jobs OUT_DIR show ID`,
+/// `jobs OUT_DIR verify` (exit 1 when a program on disk differs from the journal).
+struct JobsRequest {
+  std::string out;
+  std::vector<std::string> action;      ///< empty (list), {"show", ID} or {"verify"}
+  std::string status;
+  std::string since;
+  bool json = false;
+};
+int jobs_command(const JobsRequest& request);
+
 /// `help config [SECTION] [--markdown]`: the options from the field tables, one per line.
 struct HelpRequest {
   std::string topic;    ///< "config"
