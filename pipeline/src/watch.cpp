@@ -38,6 +38,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <deque>
@@ -540,7 +541,12 @@ class Watcher {
       log_.line(label + ": failed (exit 3): " + bytes_error);
       return;
     }
+    // One job per file hash at a time: a copy waits for the first and is then skipped.
+    const std::string key = row.sha256 + row.config_hash;
+    std::unique_lock<std::mutex> flight(flight_mutex_);
+    flight_cv_.wait(flight, [&] { return in_flight_.count(key) == 0; });
     if (!request_.reprocess && journal_.done_before(row.sha256, row.config_hash)) {
+      flight.unlock();
       row.status = "skipped";
       row.exit_code = 0;
       row.finished_at = now_iso();
@@ -550,6 +556,19 @@ class Watcher {
       log_.line(label + ": skipped, already done with this config");
       return;
     }
+    in_flight_.insert(key);
+    flight.unlock();
+    struct Landed {
+      Watcher& w;
+      const std::string& key;
+      ~Landed() {
+        {
+          const std::lock_guard<std::mutex> lock(w.flight_mutex_);
+          w.in_flight_.erase(key);
+        }
+        w.flight_cv_.notify_all();
+      }
+    } landed{*this, key};
     row.status = "running";
     row.started_at = now_iso();
     journal_.update(row);
@@ -585,6 +604,12 @@ class Watcher {
       return;
     }
     try {
+      // Test hook (docs/watch.md): a job whose input name contains $SOLEPATH_WATCH_FAIL_OUTPUT
+      // fails to write its output as on a full disk.
+      const char* fail_output = std::getenv("SOLEPATH_WATCH_FAIL_OUTPUT");
+      if (fail_output && *fail_output && job.staged.filename().string().find(fail_output) != std::string::npos) {
+        throw io::FileError((temp / "log.txt").string() + ": No space left on device (test hook)");
+      }
       io::write_file_atomic(temp / "log.txt", chain_log.str());
       row.programs = program_hashes(temp).dump();
       {
@@ -672,6 +697,9 @@ class Watcher {
   std::map<std::string, Candidate> candidates_;
   std::map<std::string, std::string> refused_;
   std::mutex names_mutex_;
+  std::mutex flight_mutex_;
+  std::condition_variable flight_cv_;
+  std::set<std::string> in_flight_;  ///< sha256 + config hash of the jobs running
 };
 
 std::string row_json_text(const JobRow& r, int indent) {
@@ -694,6 +722,7 @@ std::string row_json_text(const JobRow& r, int indent) {
   Json programs = Json::object();
   if (!r.programs.empty()) programs = Json::parse(r.programs, nullptr, false);
   j["programs"] = programs.is_discarded() ? Json::object() : programs;
+  j["staged"] = r.staged;
   return j.dump(indent);
 }
 

@@ -51,7 +51,13 @@ bool wait_for(const std::function<bool()>& done, double seconds) {
 class WatchProcess {
  public:
   WatchProcess(const fs::path& in, const fs::path& out, const fs::path& job,
-               const std::vector<std::string>& extra, const fs::path& err_file) {
+               const std::vector<std::string>& extra, const fs::path& err_file,
+               const std::vector<std::string>& env_extra = {}) {
+    std::vector<std::string> env_strings(env_extra);
+    for (char** e = environ; *e; ++e) env_strings.emplace_back(*e);
+    std::vector<char*> envp;
+    for (auto& e : env_strings) envp.push_back(e.data());
+    envp.push_back(nullptr);
     std::vector<std::string> args = {SOLEPATH_BINARY, "watch", in.string(), "-c", job.string(),
                                      "-o", out.string()};
     args.insert(args.end(), extra.begin(), extra.end());
@@ -63,7 +69,7 @@ class WatchProcess {
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
-    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = 0;
+    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), envp.data()) != 0) pid_ = 0;
     posix_spawn_file_actions_destroy(&actions);
     EXPECT_NE(pid_, 0) << "cannot start the watcher";
   }
@@ -143,14 +149,18 @@ std::vector<std::string> output_folders(const fs::path& out) {
   return folders;
 }
 
-/// A sample sole of about `triangles` triangles (each count gives a different file).
-fs::path make_sole(const fs::path& dir, int triangles, const std::string& shape = "paper") {
-  const fs::path file = dir / (shape + "_" + std::to_string(triangles) + ".stl");
-  const CliResult r = cli("sample --shape " + shape + " --triangles " + std::to_string(triangles) +
-                              " -o '" + file.string() + "'",
-                          "watch_sample");
+/// A paper sample sole of about `triangles` triangles (counts far enough apart give different
+/// files), or with `length_mm` a classic sole of that length and 2000 triangles (each length a
+/// different file).
+fs::path make_sole(const fs::path& dir, int triangles, int length_mm = 0) {
+  const std::string stem = length_mm ? "classic_" + std::to_string(length_mm)
+                                     : "paper_" + std::to_string(triangles);
+  const fs::path file = dir / (stem + ".stl");
+  const std::string shape = length_mm ? "classic --triangles 2000 --length-mm " + std::to_string(length_mm)
+                                      : "paper --triangles " + std::to_string(triangles);
+  const CliResult r = cli("sample --shape " + shape + " -o '" + file.string() + "'", "watch_sample");
   EXPECT_EQ(r.code, 0) << r.err;
-  fs::remove(dir / (shape + "_" + std::to_string(triangles) + ".rim.csv"));
+  fs::remove(dir / (stem + ".rim.csv"));
   return file;
 }
 
@@ -304,17 +314,24 @@ TEST(Watch, AFileWrittenSlowlyInPiecesIsTakenOnceWhenComplete) {
 TEST(Watch, SigkillMidJobThenRestartLeavesEveryFileDoneOnceAndNoPartialFolder) {
   // The seed paper's job (a placement search): each job takes a good part of a second.
   const Folders f = make_folders("watch_kill", read_file(source_dir() / "samples" / "paper.yaml"));
-  constexpr int kFiles = 5;
+  constexpr int kFiles = 8;
   for (int i = 0; i < kFiles; ++i) {
     fs::copy_file(make_sole(f.src, 4000 + 400 * i), f.in / ("sole" + std::to_string(i) + ".stl"));
   }
-  for (int round = 0; round < 2; ++round) {
+  int kills = 0;
+  for (int round = 0; round < 5; ++round) {
     WatchProcess watcher(f.in, f.out, f.job, {"--workers", "2", "--settle-s", "0"}, f.err);
-    ASSERT_TRUE(wait_for([&] { return count_status(journal_rows(f.out, "watch_kill"), "running") > 0; }, 20))
-        << read_file(f.err);
-    std::this_thread::sleep_for(std::chrono::milliseconds(150 * (round + 1)));
+    Json rows;
+    ASSERT_TRUE(wait_for([&] {
+      rows = journal_rows(f.out, "watch_kill");
+      return count_status(rows, "running") > 0 || count_ended(rows) >= kFiles;
+    }, 20)) << read_file(f.err);
+    if (count_ended(rows) >= kFiles) break;  // all done before this round could interrupt one
+    std::this_thread::sleep_for(std::chrono::milliseconds(50 + 70 * round));
     watcher.stop(SIGKILL);
+    ++kills;
   }
+  EXPECT_GE(kills, 2) << "the watcher was not killed in the middle of jobs";
   WatchProcess watcher(f.in, f.out, f.job, {"--workers", "2", "--settle-s", "0"}, f.err);
   ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_kill")) >= kFiles; }, 40))
       << read_file(f.err);
@@ -337,6 +354,99 @@ TEST(Watch, SigkillMidJobThenRestartLeavesEveryFileDoneOnceAndNoPartialFolder) {
   const CliResult verify = cli("jobs '" + f.out.string() + "' verify", "watch_kill_verify");
   EXPECT_EQ(verify.code, 0) << verify.out;  // PRAGMA integrity_check among its checks
   EXPECT_EQ(verify.out.find("integrity"), std::string::npos) << verify.out;
+}
+
+/// 200 files dropped at once with 2 workers: 40 different sample soles, 20 copies of them under
+/// other names, 140 bad files of several kinds. The journal is checked row by row against the
+/// folders.
+TEST(Watch, TwoHundredFilesAtOnceEachEndOnceAndTheJournalMatchesTheFolders) {
+  const Folders f = make_folders("watch_200");
+  const fs::path drop_dir = f.root / "drop";  // made beside IN_DIR, then renamed in
+  fs::create_directories(drop_dir);
+  std::vector<fs::path> good;
+  for (int i = 0; i < 40; ++i) good.push_back(make_sole(f.src, 0, 240 + i));
+  for (int i = 0; i < 40; ++i) fs::copy_file(good[i], drop_dir / ("good" + std::to_string(i) + ".stl"));
+  for (int i = 0; i < 20; ++i) fs::copy_file(good[i], drop_dir / ("copy" + std::to_string(i) + ".stl"));
+  const std::string sole_bytes = read_file(good[0]);
+  for (int i = 0; i < 140; ++i) {
+    const std::string n = std::to_string(i);
+    switch (i % 4) {
+      case 0: write(drop_dir / ("cut" + n + ".stl"), sole_bytes.substr(0, 84 + 50 * i)); break;
+      case 1: write(drop_dir / ("empty" + n + ".obj"), ""); break;
+      case 2: write(drop_dir / ("junk" + n + ".ply"), "ply\nformat nonsense " + n + "\n"); break;
+      default: write(drop_dir / ("noise" + n + ".xyz"), "1 2 3\nnot a point " + n + "\n"); break;
+    }
+  }
+  WatchProcess watcher(f.in, f.out, f.job, {"--workers", "2", "--settle-s", "0.5"}, f.err);
+  for (const auto& name : names_in(drop_dir)) fs::rename(drop_dir / name, f.in / name);
+  ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_200")) >= 200; }, 90))
+      << read_file(f.err);
+  EXPECT_EQ(watcher.stop(SIGTERM), 0);
+
+  const Json rows = journal_rows(f.out, "watch_200");
+  ASSERT_EQ(rows.size(), 200u);
+  std::set<std::string> done_hashes, outputs;
+  for (const auto& row : rows) {
+    const std::string input = row["input"], status = row["status"], staged = row["staged"].is_string() ? row["staged"].get<std::string>() : "";
+    SCOPED_TRACE(input + " " + status);
+    if (input.rfind("good", 0) == 0 || input.rfind("copy", 0) == 0) {
+      EXPECT_TRUE(status == "done" || status == "skipped");  // a copy may come before its original
+    } else {
+      EXPECT_EQ(status, "failed");
+    }
+    if (status == "done") {
+      EXPECT_TRUE(done_hashes.insert(row["sha256"]).second) << "a file done twice";
+      EXPECT_TRUE(outputs.insert(row["output"]).second);
+      EXPECT_TRUE(fs::is_directory(f.out / row["output"].get<std::string>() / "programs"));
+      EXPECT_TRUE(fs::exists(f.in / "done" / input));
+    } else if (status == "skipped") {
+      EXPECT_EQ(row["output"], "");
+      EXPECT_TRUE(fs::exists(f.in / "done" / input));
+    } else {
+      EXPECT_EQ(row["output"], "");
+      EXPECT_GE(row["exit_code"].get<int>(), 2);
+      EXPECT_FALSE(row["message"].get<std::string>().empty());
+      EXPECT_TRUE(fs::exists(f.in / "failed" / input));
+      const std::string error = read_file(f.in / "failed" / (input + ".error.txt"));
+      EXPECT_NE(error.find("exit code " + std::to_string(row["exit_code"].get<int>())), std::string::npos);
+    }
+  }
+  EXPECT_EQ(done_hashes.size(), 40u);
+  EXPECT_EQ(count_status(rows, "skipped"), 20);
+  EXPECT_EQ(output_folders(f.out).size(), 40u);
+  EXPECT_EQ(names_in(f.in / "done").size(), 60u);
+  EXPECT_EQ(names_in(f.in / "failed", ".error.txt").size(), 140u);
+  EXPECT_TRUE(names_in(f.out, ".tmp-job-").empty());
+  EXPECT_EQ(cli("jobs '" + f.out.string() + "' verify", "watch_200_verify").code, 0);
+}
+
+TEST(Watch, AnOutputWriteFailureFailsThatJobCleanlyAndTheWatcherGoesOn) {
+  const Folders f = make_folders("watch_full");
+  const fs::path sole = make_sole(f.src, 2000);
+  fs::copy_file(sole, f.in / "full_disk.stl");
+  fs::copy_file(make_sole(f.src, 2400), f.in / "other.stl");
+  WatchProcess watcher(f.in, f.out, f.job, {"--settle-s", "0.3"}, f.err,
+                       {"SOLEPATH_WATCH_FAIL_OUTPUT=full_disk"});
+  ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_full")) == 2; }, 20))
+      << read_file(f.err);
+  // Space is back: the same file under another name is served.
+  drop(sole, f.in, "again.stl");
+  ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_full")) == 3; }, 20))
+      << read_file(f.err);
+  EXPECT_EQ(watcher.stop(SIGTERM), 0);
+  const Json rows = journal_rows(f.out, "watch_full");
+  EXPECT_EQ(count_status(rows, "done"), 2) << rows.dump(1);
+  EXPECT_EQ(count_status(rows, "failed"), 1) << rows.dump(1);
+  for (const auto& row : rows) {
+    if (row["status"] != "failed") continue;
+    EXPECT_EQ(row["input"], "full_disk.stl");
+    EXPECT_EQ(row["exit_code"], 3);
+    EXPECT_NE(row["message"].get<std::string>().find("No space left"), std::string::npos);
+  }
+  EXPECT_EQ(output_folders(f.out).size(), 2u);
+  EXPECT_TRUE(names_in(f.out, ".tmp-job-").empty());
+  EXPECT_TRUE(fs::exists(f.in / "failed" / "full_disk.stl.error.txt"));
+  EXPECT_EQ(cli("jobs '" + f.out.string() + "' verify", "watch_full_verify").code, 0);
 }
 
 TEST(Watch, SymlinkFifoOversizeAndNewlineNamesAreRefusedAndTheWatcherGoesOn) {
