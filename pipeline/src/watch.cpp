@@ -26,6 +26,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/eventfd.h>
 #include <sys/file.h>
 #include <sys/inotify.h>
 #include <sys/signalfd.h>
@@ -173,7 +174,10 @@ struct Job {
 /// A bounded queue of jobs; pop() waits and returns false once closed.
 class JobQueue {
  public:
-  explicit JobQueue(std::size_t capacity) : capacity_(capacity) {}
+  explicit JobQueue(std::size_t capacity)
+      : capacity_(capacity), room_fd_(::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC)) {}
+  JobQueue(const JobQueue&) = delete;
+  JobQueue& operator=(const JobQueue&) = delete;
   bool full() {
     const std::lock_guard<std::mutex> lock(mutex_);
     return jobs_.size() >= capacity_;
@@ -185,13 +189,21 @@ class JobQueue {
     }
     ready_.notify_one();
   }
+  /// Takes the next job; a space has opened, so the main loop is woken (`room_fd`) to refill.
   bool pop(Job& job) {
     std::unique_lock<std::mutex> lock(mutex_);
     ready_.wait(lock, [&] { return closed_ || !jobs_.empty(); });
     if (closed_) return false;
     job = std::move(jobs_.front());
     jobs_.pop_front();
+    lock.unlock();
+    const std::uint64_t one = 1;
+    if (room_fd_ >= 0) [[maybe_unused]] const ssize_t n = ::write(room_fd_, &one, sizeof one);
     return true;
+  }
+  int room_fd() const { return room_fd_; }
+  ~JobQueue() {
+    if (room_fd_ >= 0) ::close(room_fd_);
   }
   /// Closes the queue and returns the jobs no worker has started.
   std::deque<Job> close() {
@@ -207,6 +219,7 @@ class JobQueue {
 
  private:
   std::size_t capacity_;
+  int room_fd_;
   std::deque<Job> jobs_;
   bool closed_ = false;
   std::mutex mutex_;
@@ -261,7 +274,7 @@ class Watcher {
       : request_(request), in_(request.in_dir), out_(request.out), work_(in_ / kWorkName),
         done_(in_ / "done"), failed_(in_ / "failed"), journal_(journal), log_(log),
         config_hash_(std::move(config_hash)), robot_(std::move(robot)), tool_(std::move(tool)),
-        queue_(static_cast<std::size_t>(std::max(1, request.workers)) * 2) {}
+        queue_(static_cast<std::size_t>(std::max(1, request.workers)) * 4) {}
 
   /// Rows a crash left queued or running: half-made output removed, then run again.
   void recover() {
@@ -326,8 +339,13 @@ class Watcher {
         queue_.push(std::move(recovered_.front()));
         recovered_.pop_front();
       }
-      std::array<pollfd, 2> fds{pollfd{signal_fd, POLLIN, 0}, pollfd{inotify_fd, POLLIN, 0}};
-      ::poll(fds.data(), inotify_fd >= 0 ? 2 : 1, 200);
+      std::array<pollfd, 3> fds{pollfd{signal_fd, POLLIN, 0}, pollfd{queue_.room_fd(), POLLIN, 0},
+                                pollfd{inotify_fd, POLLIN, 0}};
+      ::poll(fds.data(), inotify_fd >= 0 ? 3 : 2, 200);
+      if (fds[1].revents & POLLIN) {
+        std::uint64_t count = 0;
+        [[maybe_unused]] const ssize_t n = ::read(queue_.room_fd(), &count, sizeof count);
+      }
       if (fds[0].revents & POLLIN) {
         signalfd_siginfo info{};
         if (::read(signal_fd, &info, sizeof info) == sizeof info) {
@@ -337,7 +355,7 @@ class Watcher {
         stop = true;
         break;
       }
-      if (inotify_fd >= 0 && (fds[1].revents & POLLIN)) read_events(inotify_fd);
+      if (inotify_fd >= 0 && (fds[2].revents & POLLIN)) read_events(inotify_fd);
       if (Clock::now() - last_scan > std::chrono::seconds(1)) {
         scan();
         last_scan = Clock::now();
@@ -646,6 +664,12 @@ class Watcher {
     row.status = "failed";
     row.exit_code = code;
     row.message = message.substr(0, message.find('\n'));
+    // The error names the staged copy (IN_DIR/.work/ID/SAFE): say the name it arrived with.
+    const std::string staged = job.staged.string();
+    for (auto at = row.message.find(staged); at != std::string::npos; at = row.message.find(staged, at)) {
+      row.message.replace(at, staged.size(), row.input);
+      at += row.input.size();
+    }
     row.finished_at = now_iso();
     row.output.clear();
     std::error_code ec;
