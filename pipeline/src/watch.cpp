@@ -279,8 +279,20 @@ class Watcher {
   /// Rows a crash left queued or running: half-made output removed, then run again.
   void recover() {
     for (JobRow row : journal_.list()) {
-      if (row.status != "queued" && row.status != "running") continue;
       std::error_code ec;
+      if (row.status != "queued" && row.status != "running") {
+        // Ended, but a crash came before its input left .work/: finish the move.
+        const fs::path left = staged_file(row.id);
+        if (!left.empty()) {
+          const fs::path moved = move_input(left, row.status == "failed" ? failed_ : done_, row);
+          if (row.status == "failed" && !fs::exists(moved.string() + ".error.txt")) {
+            io::write_file_atomic(fs::path(moved.string() + ".error.txt"),
+                                  escaped(row.message) + "\nexit code " + std::to_string(row.exit_code) + "\n");
+          }
+          journal_.update(row);
+        }
+        continue;
+      }
       fs::remove_all(temp_folder(row.id), ec);
       const fs::path staged = staged_file(row.id);
       if (row.status == "running" && !row.output.empty() && fs::is_directory(out_ / row.output, ec)) {
@@ -569,6 +581,7 @@ class Watcher {
       row.exit_code = 0;
       row.finished_at = now_iso();
       row.message = "already done with this config (same sha256)";
+      journal_.update(row);  // first: a crash before the move is finished at the restart
       move_input(job.staged, done_, row);
       journal_.update(row);
       log_.line(label + ": skipped, already done with this config");
@@ -672,6 +685,7 @@ class Watcher {
     }
     row.finished_at = now_iso();
     row.output.clear();
+    journal_.update(row);  // first: a crash before the move is finished at the restart
     std::error_code ec;
     fs::create_directories(failed_, ec);
     const fs::path moved = move_input(job.staged, failed_, row);
@@ -838,7 +852,7 @@ int jobs_command(const JobsRequest& request) {
         std::cout << "id\tstatus\texit\tseen_at\tinput\toutput\tmessage\n";
         for (const auto& r : rows) {
           std::cout << r.id << "\t" << r.status << "\t" << r.exit_code << "\t" << r.seen_at << "\t"
-                    << escaped(r.input) << "\t" << escaped(r.output) << "\t" << escaped(r.message) << "\n";
+                    << r.input << "\t" << escaped(r.output) << "\t" << escaped(r.message) << "\n";
         }
       }
       return kExitDone;

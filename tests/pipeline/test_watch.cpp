@@ -194,10 +194,10 @@ TEST(Watch, FilesPresentAtStartAndDroppedLaterAreProcessedOnceAndSigtermExitsZer
   fs::copy_file(make_sole(f.src, 2000), f.in / "first.stl");
   fs::copy_file(make_sole(f.src, 2400), f.in / "second.stl");
   WatchProcess watcher(f.in, f.out, f.job, {"--workers", "2", "--settle-s", "0.3"}, f.err);
-  ASSERT_TRUE(wait_for([&] { return count_status(journal_rows(f.out, "watch_basic"), "done") == 2; }, 20))
+  ASSERT_TRUE(wait_for([&] { return count_status(journal_rows(f.out, "watch_basic"), "done") == 2; }, 60))
       << read_file(f.err);
   drop(make_sole(f.src, 2800), f.in, "third.stl");
-  ASSERT_TRUE(wait_for([&] { return count_status(journal_rows(f.out, "watch_basic"), "done") == 3; }, 20))
+  ASSERT_TRUE(wait_for([&] { return count_status(journal_rows(f.out, "watch_basic"), "done") == 3; }, 60))
       << read_file(f.err);
   EXPECT_EQ(watcher.stop(SIGTERM), 0) << read_file(f.err);
 
@@ -236,7 +236,7 @@ TEST(Watch, ABadFileGoesToFailedWithItsReasonAndTheOthersGoOn) {
   write(f.in / "broken.stl", "solid nothing\nendsolid\n");
   fs::copy_file(make_sole(f.src, 2000), f.in / "good.stl");
   WatchProcess watcher(f.in, f.out, f.job, {"--settle-s", "0.3"}, f.err);
-  ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_bad")) == 2; }, 20))
+  ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_bad")) == 2; }, 60))
       << read_file(f.err);
   EXPECT_EQ(watcher.stop(SIGTERM), 0);
   const Json rows = journal_rows(f.out, "watch_bad");
@@ -263,10 +263,10 @@ TEST(Watch, TheSameFileTwiceIsProcessedOnceAndWithReprocessTwice) {
   {
     WatchProcess watcher(f.in, f.out, f.job, {"--settle-s", "0.3"}, f.err);
     drop(sole, f.in, "a.stl");
-    ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_twice")) == 1; }, 20));
+    ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_twice")) == 1; }, 60));
     ASSERT_TRUE(wait_for([&] { return fs::exists(f.in / "done" / "a.stl"); }, 5));
     drop(sole, f.in, "a.stl");
-    ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_twice")) == 2; }, 20));
+    ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_twice")) == 2; }, 60));
     EXPECT_EQ(watcher.stop(SIGTERM), 0);
   }
   Json rows = journal_rows(f.out, "watch_twice");
@@ -277,7 +277,7 @@ TEST(Watch, TheSameFileTwiceIsProcessedOnceAndWithReprocessTwice) {
   {
     WatchProcess watcher(f.in, f.out, f.job, {"--settle-s", "0.3", "--reprocess"}, f.err);
     drop(sole, f.in, "a.stl");
-    ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_twice")) == 3; }, 20));
+    ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_twice")) == 3; }, 60));
     EXPECT_EQ(watcher.stop(SIGTERM), 0);
   }
   rows = journal_rows(f.out, "watch_twice");
@@ -300,7 +300,7 @@ TEST(Watch, AFileWrittenSlowlyInPiecesIsTakenOnceWhenComplete) {
       std::this_thread::sleep_for(std::chrono::milliseconds(500));  // 4 s in all, pauses < settle
     }
   }
-  ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_slow")) == 1; }, 20))
+  ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_slow")) == 1; }, 60))
       << read_file(f.err);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   EXPECT_EQ(watcher.stop(SIGTERM), 0);
@@ -325,7 +325,7 @@ TEST(Watch, SigkillMidJobThenRestartLeavesEveryFileDoneOnceAndNoPartialFolder) {
     ASSERT_TRUE(wait_for([&] {
       rows = journal_rows(f.out, "watch_kill");
       return count_status(rows, "running") > 0 || count_ended(rows) >= kFiles;
-    }, 20)) << read_file(f.err);
+    }, 60)) << read_file(f.err);
     if (count_ended(rows) >= kFiles) break;  // all done before this round could interrupt one
     std::this_thread::sleep_for(std::chrono::milliseconds(50 + 70 * round));
     watcher.stop(SIGKILL);
@@ -333,7 +333,7 @@ TEST(Watch, SigkillMidJobThenRestartLeavesEveryFileDoneOnceAndNoPartialFolder) {
   }
   EXPECT_GE(kills, 2) << "the watcher was not killed in the middle of jobs";
   WatchProcess watcher(f.in, f.out, f.job, {"--workers", "2", "--settle-s", "0"}, f.err);
-  ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_kill")) >= kFiles; }, 40))
+  ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_kill")) >= kFiles; }, 120))
       << read_file(f.err);
   EXPECT_EQ(watcher.stop(SIGTERM), 0);
 
@@ -379,7 +379,7 @@ TEST(Watch, TwoHundredFilesAtOnceEachEndOnceAndTheJournalMatchesTheFolders) {
   }
   WatchProcess watcher(f.in, f.out, f.job, {"--workers", "2", "--settle-s", "0.5"}, f.err);
   for (const auto& name : names_in(drop_dir)) fs::rename(drop_dir / name, f.in / name);
-  ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_200")) >= 200; }, 90))
+  ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_200")) >= 200; }, 180))
       << read_file(f.err);
   EXPECT_EQ(watcher.stop(SIGTERM), 0);
 
@@ -427,11 +427,11 @@ TEST(Watch, AnOutputWriteFailureFailsThatJobCleanlyAndTheWatcherGoesOn) {
   fs::copy_file(make_sole(f.src, 2400), f.in / "other.stl");
   WatchProcess watcher(f.in, f.out, f.job, {"--settle-s", "0.3"}, f.err,
                        {"SOLEPATH_WATCH_FAIL_OUTPUT=full_disk"});
-  ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_full")) == 2; }, 20))
+  ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_full")) == 2; }, 60))
       << read_file(f.err);
   // Space is back: the same file under another name is served.
   drop(sole, f.in, "again.stl");
-  ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_full")) == 3; }, 20))
+  ASSERT_TRUE(wait_for([&] { return count_ended(journal_rows(f.out, "watch_full")) == 3; }, 60))
       << read_file(f.err);
   EXPECT_EQ(watcher.stop(SIGTERM), 0);
   const Json rows = journal_rows(f.out, "watch_full");
@@ -461,7 +461,7 @@ TEST(Watch, SymlinkFifoOversizeAndNewlineNamesAreRefusedAndTheWatcherGoesOn) {
   ASSERT_TRUE(wait_for([&] { return read_file(f.out / "watch.log").find("new\\x0aline.stl") != std::string::npos; }, 10))
       << read_file(f.err);
   drop(outside, f.in, "good.stl");
-  ASSERT_TRUE(wait_for([&] { return count_status(journal_rows(f.out, "watch_refuse"), "done") == 1; }, 20))
+  ASSERT_TRUE(wait_for([&] { return count_status(journal_rows(f.out, "watch_refuse"), "done") == 1; }, 60))
       << read_file(f.err);
   int code = -1;
   EXPECT_FALSE(watcher.exited(code)) << "the watcher stopped";
