@@ -42,6 +42,7 @@ n_unique=$(sha256sum "$work"/soles/*.stl | cut -c1-64 | sort -u | wc -l)
 echo "files: $files ($n_unique different)"
 
 now() { date +%s.%N; }
+shopt -s nullglob
 
 t0=$(now)
 "$bin" run-batch "$work/soles" -c "$work/job.yaml" -o "$work/batch" --threads 2 >/dev/null 2>&1 || true
@@ -55,7 +56,9 @@ sleep 0.5
 t0=$(now)
 mv "$work"/drop/*.stl "$work/in/"   # one rename each, as a scanner's software would
 while :; do
-  ended=$(find "$work/in/done" "$work/in/failed" -maxdepth 1 -type f ! -name '*.error.txt' ! -name '*.report.json' | wc -l)
+  # A glob, not find: no process per poll to take CPU from the workers.
+  ended_files=("$work"/in/done/*.stl "$work"/in/failed/*.stl)
+  ended=${#ended_files[@]}
   [ "$ended" -ge "$files" ] && break
   sleep 0.1
 done

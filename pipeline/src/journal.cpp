@@ -103,7 +103,7 @@ Journal::Journal(const std::filesystem::path& file, bool create) {
   sqlite3_busy_timeout(db_, 5000);
   try {
     exec("PRAGMA journal_mode=WAL");
-    exec("PRAGMA synchronous=FULL");
+    exec("PRAGMA synchronous=NORMAL");  // WAL: durable through a crash of the process (docs/watch.md)
     exec("CREATE TABLE IF NOT EXISTS jobs ("
          "id INTEGER PRIMARY KEY AUTOINCREMENT, input TEXT NOT NULL, sha256 TEXT, size INTEGER, "
          "seen_at TEXT, started_at TEXT, finished_at TEXT, version TEXT, config_hash TEXT, "
