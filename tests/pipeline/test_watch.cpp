@@ -193,7 +193,11 @@ TEST(Watch, FilesPresentAtStartAndDroppedLaterAreProcessedOnceAndSigtermExitsZer
   const Folders f = make_folders("watch_basic");
   fs::copy_file(make_sole(f.src, 2000), f.in / "first.stl");
   fs::copy_file(make_sole(f.src, 2400), f.in / "second.stl");
-  WatchProcess watcher(f.in, f.out, f.job, {"--workers", "2", "--settle-s", "0.3"}, f.err);
+  const fs::path on_done_list = f.root / "on_done.txt";
+  WatchProcess watcher(f.in, f.out, f.job,
+                       {"--workers", "2", "--settle-s", "0.3", "--on-done",
+                        "echo >> '" + on_done_list.string() + "'"},
+                       f.err);
   ASSERT_TRUE(wait_for([&] { return count_status(journal_rows(f.out, "watch_basic"), "done") == 2; }, 60))
       << read_file(f.err);
   drop(make_sole(f.src, 2800), f.in, "third.stl");
@@ -226,6 +230,16 @@ TEST(Watch, FilesPresentAtStartAndDroppedLaterAreProcessedOnceAndSigtermExitsZer
   const CliResult changed = cli("jobs '" + f.out.string() + "' verify", "watch_basic_verify2");
   EXPECT_EQ(changed.code, 1);
   EXPECT_NE(changed.out.find("differs"), std::string::npos) << changed.out;
+  // --on-done ran once per done job with its output folder.
+  EXPECT_EQ(count_lines(read_file(on_done_list)), 3);
+  EXPECT_NE(read_file(on_done_list).find((f.out / folders[0]).string()), std::string::npos);
+  EXPECT_NE(log.find("--on-done exit 0"), std::string::npos) << log;
+  // Filters.
+  const CliResult since_old = cli("jobs '" + f.out.string() + "' --since 2000-01-01 --status done --json", "watch_basic_since");
+  EXPECT_EQ(Json::parse(since_old.out).size(), 3u) << since_old.out;
+  const CliResult since_new = cli("jobs '" + f.out.string() + "' --since 2999-01-01 --json", "watch_basic_since2");
+  EXPECT_EQ(Json::parse(since_new.out).size(), 0u) << since_new.out;
+  EXPECT_EQ(Json::parse(cli("jobs '" + f.out.string() + "' --status failed --json", "watch_basic_failed").out).size(), 0u);
   const CliResult show = cli("jobs '" + f.out.string() + "' show 1", "watch_basic_show");
   EXPECT_EQ(show.code, 0);
   EXPECT_NE(show.out.find("\"status\": \"done\""), std::string::npos) << show.out;
