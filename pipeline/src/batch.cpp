@@ -34,17 +34,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Extensions a folder's files are taken by (lower case): the meshes and scans import reads.
-/// CSV is left out on purpose: `solepath sample` writes NAME.rim.csv beside every sample, and a
-/// CSV scan can still be named by a glob pattern.
-constexpr std::array<std::string_view, 12> kMeshExtensions{
-    ".stl", ".obj", ".ply", ".off", ".gltf", ".glb", ".3mf", ".fbx", ".dae", ".amf", ".pcd", ".xyz"};
-
-std::string lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
 
 /// The files of a folder (by extension), of a glob pattern, or the one file named; sorted.
 std::vector<fs::path> find_inputs(const std::string& inputs) {
@@ -52,9 +41,7 @@ std::vector<fs::path> find_inputs(const std::string& inputs) {
   std::error_code ec;
   if (fs::is_directory(inputs, ec)) {
     for (const auto& entry : fs::directory_iterator(inputs, ec)) {
-      const std::string extension = lower(entry.path().extension().string());
-      if (entry.is_regular_file(ec) &&
-          std::find(kMeshExtensions.begin(), kMeshExtensions.end(), extension) != kMeshExtensions.end()) {
+      if (entry.is_regular_file(ec) && is_input_file_name(entry.path().filename().string())) {
         files.push_back(entry.path());
       }
     }
@@ -81,7 +68,7 @@ std::vector<std::string> folder_names(const std::vector<fs::path>& files) {
   std::set<std::string> used;
   for (const auto& f : files) {
     std::string name = f.stem().string();
-    if (stems[name] > 1) name += "_" + lower(f.extension().string().substr(f.extension().empty() ? 0 : 1));
+    if (stems[name] > 1) name += "_" + lower_case(f.extension().string().substr(f.extension().empty() ? 0 : 1));
     std::string unique = name;
     for (int k = 2; used.count(unique); ++k) unique = name + "_" + std::to_string(k);
     used.insert(unique);
@@ -114,6 +101,18 @@ double report_number(const Json& report, std::string_view section, const char* k
 }
 
 }  // namespace
+
+std::string lower_case(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+bool is_input_file_name(const std::string& name) {
+  const std::string low = lower_case(name);
+  return std::any_of(kInputExtensions.begin(), kInputExtensions.end(),
+                     [&](std::string_view e) { return low.size() > e.size() && low.ends_with(e); });
+}
 
 int run_batch(const BatchRequest& request) {
   // The job is the same for every file: check it once, so a typo is one error, not one per file.

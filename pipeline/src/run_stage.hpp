@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -45,6 +46,16 @@ int run_chain(const ChainRequest& request);
 
 /// Copies a dump folder (hard links where the file system allows, else copies).
 void copy_dump_folder(const std::filesystem::path& from, const std::filesystem::path& to);
+
+/// Extensions of the files run-batch takes from a folder and watch takes from its own (lower
+/// case): the meshes and scans import reads. CSV is left out on purpose: `solepath sample` writes
+/// NAME.rim.csv beside every sample (a CSV scan can still be named by a glob pattern).
+inline constexpr std::array<std::string_view, 12> kInputExtensions{
+    ".stl", ".obj", ".ply", ".off", ".gltf", ".glb", ".3mf", ".fbx", ".dae", ".amf", ".pcd", ".xyz"};
+/// ASCII lower case.
+std::string lower_case(std::string text);
+/// Whether a file name ends in one of them (any case).
+bool is_input_file_name(const std::string& name);
 
 /// Removes the program files an earlier run left in OUT/programs, so a failed run leaves none.
 void clear_programs(const std::filesystem::path& out);

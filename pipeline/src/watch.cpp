@@ -61,8 +61,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr std::array<std::string_view, 12> kMeshExtensions{
-    ".stl", ".obj", ".ply", ".off", ".gltf", ".glb", ".3mf", ".fbx", ".dae", ".amf", ".pcd", ".xyz"};
 constexpr std::array<std::string_view, 3> kIgnoredSuffixes{".part", ".tmp", ".crdownload"};
 constexpr const char* kLockName = ".solepath-watch.lock";
 constexpr const char* kWorkName = ".work";
@@ -109,11 +107,6 @@ std::string safe_name(std::string_view name) {
   return out;
 }
 
-std::string lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
 
 bool ends_with(std::string_view text, std::string_view suffix) {
   return text.size() >= suffix.size() && text.substr(text.size() - suffix.size()) == suffix;
@@ -121,16 +114,12 @@ bool ends_with(std::string_view text, std::string_view suffix) {
 
 bool ignored_name(const std::string& name) {
   if (name.empty() || name[0] == '.') return true;
-  const std::string low = lower(name);
+  const std::string low = lower_case(name);
   return std::any_of(kIgnoredSuffixes.begin(), kIgnoredSuffixes.end(),
                      [&](std::string_view s) { return ends_with(low, s); });
 }
 
-bool mesh_name(const std::string& name) {
-  const std::string low = lower(name);
-  return std::any_of(kMeshExtensions.begin(), kMeshExtensions.end(),
-                     [&](std::string_view s) { return ends_with(low, s); });
-}
+bool mesh_name(const std::string& name) { return is_input_file_name(name); }
 
 /// `dir/name`, or `dir/STEM-2EXT`, `-3`, ... : the first that does not exist.
 fs::path unique_path(const fs::path& dir, const std::string& name) {
