@@ -25,6 +25,7 @@
 #include <cstring>
 #include <filesystem>
 #include <future>
+#include <mutex>
 #include <sstream>
 
 namespace solepath::io {
@@ -243,6 +244,11 @@ geometry::TriMesh reconstruct_scan(const std::string& path, const std::vector<Ei
   request.context = &sink;
   request.warning = scan_warning;
   request.mesh = scan_mesh;
+  // PCL's Poisson reconstruction keeps state in globals (its octree's splatting tables), so two
+  // scans reconstructed at once in one process corrupt each other ("NonLinearSplatOrientedPoint
+  // error", then a hang): run-batch and watch run chains in threads, so scans go one at a time.
+  static std::mutex scan_library_mutex;
+  const std::lock_guard<std::mutex> one_scan_at_a_time(scan_library_mutex);
   const int code = entry(&request);
   request.error[sizeof request.error - 1] = '\0';
   if (code == 3) throw FileError(path + ": " + request.error);

@@ -227,6 +227,27 @@ TEST_F(ScanImport, PlyPointSetRimMatchesTheCleanMesh) {
   EXPECT_LE(run_scan("scan.ply"), tol::scan_rim_mm);
 }
 
+/// Two different scans reconstructed at the same time in one process (run-batch's threads, as
+/// watch's workers): PCL's Poisson keeps global state, so they must not run at once. Before the
+/// import serialised them, this printed "NonLinearSplatOrientedPoint error" and hung.
+TEST_F(ScanImport, TwoScansAtOnceInOneProcessBothServed) {
+  const auto batch = *dir_ / "two_scans";
+  std::filesystem::create_directories(batch);
+  Points shifted = scan_->points;
+  for (auto& p : shifted) p.x() += 1.0;
+  write(batch / "a.pcd", pcd(scan_->points));
+  write(batch / "b.pcd", pcd(shifted));
+  const auto out = *dir_ / "two_scans_out";
+  const CliResult r = run_cli("run-batch '" + batch.string() + "' -c '" + (*dir_ / "job.yaml").string() +
+                                  "' -o '" + out.string() + "' --threads 2",
+                              "scan_two_at_once");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.find("NonLinearSplat"), std::string::npos) << r.err;
+  for (const char* name : {"a", "b"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / name / "path.csv")) << name;
+  }
+}
+
 TEST_F(ScanImport, XyzRimMatchesTheCleanMesh) {
   write(*dir_ / "scan.xyz", xyz(scan_->points));
   EXPECT_LE(run_scan("scan.xyz"), tol::scan_rim_mm);
