@@ -3,6 +3,7 @@
 // the watcher stopped with SIGTERM or killed with SIGKILL and restarted. Every wait is bounded;
 // a watcher still running at the end of a test is killed.
 #include "pipeline/run_cli.hpp"
+#include "scan_fixtures.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -25,7 +26,9 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 using Json = nlohmann::json;
 
-/// A fast job: a fixed part pose (no placement search) and 60 points.
+/// A fast job: a fixed part pose (no placement search) and 60 points. The joint step bound is
+/// wider than the default so that a scan's noisy normals (one of the 200 files) pass with a
+/// fixed spin.
 constexpr const char* kFastJob = R"(robot: paper2014
 orient:
   up: "+z"
@@ -34,6 +37,8 @@ resample:
   points: 60
 frames:
   spin: fixed
+ik:
+  max_step_deg: 20
 cell:
   part_pose: [300, 0, 200, 90, 0, 0]
 )";
@@ -370,16 +375,21 @@ TEST(Watch, SigkillMidJobThenRestartLeavesEveryFileDoneOnceAndNoPartialFolder) {
   EXPECT_EQ(verify.out.find("integrity"), std::string::npos) << verify.out;
 }
 
-/// 200 files dropped at once with 2 workers: 40 different sample soles, 20 copies of them under
-/// other names, 140 bad files of several kinds. The journal is checked row by row against the
+/// 200 files dropped at once with 2 workers: 39 different sample soles, a scan of another sole
+/// (as a scanner above it sees it: surface, floor, strays), 20 copies of the soles under other
+/// names, 140 bad files of several kinds. The journal is checked row by row against the
 /// folders.
 TEST(Watch, TwoHundredFilesAtOnceEachEndOnceAndTheJournalMatchesTheFolders) {
   const Folders f = make_folders("watch_200");
   const fs::path drop_dir = f.root / "drop";  // made beside IN_DIR, then renamed in
   fs::create_directories(drop_dir);
   std::vector<fs::path> good;
-  for (int i = 0; i < 40; ++i) good.push_back(make_sole(f.src, 0, 240 + i));
-  for (int i = 0; i < 40; ++i) fs::copy_file(good[i], drop_dir / ("good" + std::to_string(i) + ".stl"));
+  for (int i = 0; i < 39; ++i) good.push_back(make_sole(f.src, 0, 240 + i));
+  for (int i = 0; i < 39; ++i) fs::copy_file(good[i], drop_dir / ("good" + std::to_string(i) + ".stl"));
+  geometry::SampleOptions scanned;
+  scanned.triangles = 20000;
+  const Scan scan = simulate_scan(geometry::make_sample_sole(scanned), 3.0, 0.2, 2024);
+  write(drop_dir / "good_scan.pcd", pcd(scan.points));
   for (int i = 0; i < 20; ++i) fs::copy_file(good[i], drop_dir / ("copy" + std::to_string(i) + ".stl"));
   const std::string sole_bytes = read_file(good[0]);
   for (int i = 0; i < 140; ++i) {
