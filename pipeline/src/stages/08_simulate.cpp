@@ -2,7 +2,6 @@
 #include "stage.hpp"
 
 #include "saved_state.hpp"
-#include "solepath/io/error.hpp"
 
 namespace solepath::pipeline {
 

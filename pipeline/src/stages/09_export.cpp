@@ -2,7 +2,6 @@
 #include "stage.hpp"
 
 #include "saved_state.hpp"
-#include "solepath/io/error.hpp"
 #include "solepath/io/programs.hpp"
 #include "solepath/io/sha256.hpp"
 #include "solepath/pipeline/commands.hpp"
