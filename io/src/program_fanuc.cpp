@@ -83,17 +83,17 @@ std::string padded(const std::string& number, std::size_t width) {
 std::string mm(double value) { return padded(fixed(value, kMmDecimals), 10) + "  mm"; }
 std::string deg(double radians) { return padded(degrees(radians, kDegDecimals), 10) + " deg"; }
 
+}  // namespace
+
 // A frame as three remarks that each fit the comment field: "UF1 X .. Y ..", "UF1 Z .. W ..",
 // "UF1 P .. R ..".
-std::vector<std::string> frame_remarks(const std::string& label, const Eigen::Isometry3d& T) {
+std::vector<std::string> fanuc_frame_remarks(const std::string& label, const Eigen::Isometry3d& T) {
   const Eigen::Vector3d p = T.translation();
   const Eigen::Vector3d abc = kinematics::to_zyx(T.linear());
   return {label + " X " + fixed(p.x(), kMmDecimals) + " Y " + fixed(p.y(), kMmDecimals),
           label + " Z " + fixed(p.z(), kMmDecimals) + " W " + degrees(abc[2], kDegDecimals),
           label + " P " + degrees(abc[1], kDegDecimals) + " R " + degrees(abc[0], kDegDecimals)};
 }
-
-}  // namespace
 
 std::string FanucConfiguration::text() const {
   return std::string(1, flip) + " " + up + " " + front + ", " + std::to_string(turn1) + ", " +
@@ -144,10 +144,10 @@ ProgramSet write_fanuc(const ProgramPlan& plan, const kinematics::Robot& robot,
   std::vector<std::string> notes = {
       "poses: UF " + std::to_string(kUserFrame) + " = the sole (part) frame, UT " +
           std::to_string(kUserTool) + " = the tool (mm, deg); set them before running:"};
-  for (const auto& remark : frame_remarks("UF" + std::to_string(kUserFrame), cell.T_base_part)) {
+  for (const auto& remark : fanuc_frame_remarks("UF" + std::to_string(kUserFrame), cell.T_base_part)) {
     notes.push_back(remark);
   }
-  for (const auto& remark : frame_remarks("UT" + std::to_string(kUserTool), cell.T_flange_tcp)) {
+  for (const auto& remark : fanuc_frame_remarks("UT" + std::to_string(kUserTool), cell.T_flange_tcp)) {
     notes.push_back(remark);
   }
   notes.insert(notes.end(), {

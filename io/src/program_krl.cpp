@@ -38,17 +38,17 @@ std::string join(const std::vector<std::string>& lines) {
   return text;
 }
 
-std::string frame_aggregate(const Eigen::Isometry3d& T) {
+const char* kNoExternalAxes = ",E1 0.0,E2 0.0,E3 0.0,E4 0.0,E5 0.0,E6 0.0}";
+
+}  // namespace
+
+std::string krl_frame(const Eigen::Isometry3d& T) {
   const Eigen::Vector3d p = T.translation();
   const Eigen::Vector3d abc = kinematics::to_zyx(T.linear());
   return "{X " + fixed(p.x(), kMmDecimals) + ",Y " + fixed(p.y(), kMmDecimals) + ",Z " +
          fixed(p.z(), kMmDecimals) + ",A " + degrees(abc[0], kDegDecimals) + ",B " +
          degrees(abc[1], kDegDecimals) + ",C " + degrees(abc[2], kDegDecimals) + "}";
 }
-
-const char* kNoExternalAxes = ",E1 0.0,E2 0.0,E3 0.0,E4 0.0,E5 0.0,E6 0.0}";
-
-}  // namespace
 
 KukaStatusTurn kuka_status_turn(const kinematics::Robot& robot, const kinematics::Joints& q) {
   // S bit 0: overhead area (wrist behind axis 1); bit 1: A3 >= phi; bit 2: -180 <= A5 < 0 or
@@ -75,8 +75,8 @@ ProgramSet write_krl(const ProgramPlan& plan, const kinematics::Robot& robot,
 
   const std::vector<std::string> notes = {
       "poses: E6POS in " + base + " = the sole (part) frame, mm and deg (A,B,C: Z-Y'-X'')",
-      "enter before running: " + base + "=" + frame_aggregate(cell.T_base_part),
-      "enter before running: " + tool + "=" + frame_aggregate(cell.T_flange_tcp),
+      "enter before running: " + base + "=" + krl_frame(cell.T_base_part),
+      "enter before running: " + tool + "=" + krl_frame(cell.T_flange_tcp),
       "XPn is trajectory.csv row n; S and T are solepath's IK branch",
       "speed $VEL.CP (m/s) = chord / time step of each row; $APO.CDIS = " +
           fixed(options.blend_mm, kMmDecimals) + " mm",

@@ -36,7 +36,9 @@ std::string join(const std::vector<std::string>& lines) {
   return text;
 }
 
-std::string pose_aggregate(const Eigen::Isometry3d& T) {
+}  // namespace
+
+std::string rapid_pose(const Eigen::Isometry3d& T) {
   const Eigen::Vector3d p = T.translation();
   const Eigen::Quaterniond q = kinematics::to_quaternion(T.linear());
   return "[[" + fixed(p.x(), kMmDecimals) + "," + fixed(p.y(), kMmDecimals) + "," +
@@ -44,8 +46,6 @@ std::string pose_aggregate(const Eigen::Isometry3d& T) {
          fixed(q.x(), kQuaternionDecimals) + "," + fixed(q.y(), kQuaternionDecimals) + "," +
          fixed(q.z(), kQuaternionDecimals) + "]]";
 }
-
-}  // namespace
 
 AbbConfiguration abb_configuration(const kinematics::Robot& robot, const kinematics::Joints& q) {
   // ABB RAPID reference, data type confdata: cf1, cf4, cf6 are the quadrants of axes 1, 4 and 6,
@@ -91,9 +91,9 @@ ProgramSet write_rapid(const ProgramPlan& plan, const kinematics::Robot& robot,
   for (const std::string& line : header) lines.push_back("  ! " + line);
 
   // ---- declarations (all before the first instruction, which is inside PROC main).
-  lines.push_back("  LOCAL PERS tooldata tGun := [TRUE," + pose_aggregate(cell.T_flange_tcp) +
+  lines.push_back("  LOCAL PERS tooldata tGun := [TRUE," + rapid_pose(cell.T_flange_tcp) +
                   ",[1,[0,0,1],[1,0,0,0],0,0,0]];");
-  lines.push_back("  LOCAL PERS wobjdata wSole := [FALSE,TRUE,\"\"," + pose_aggregate(cell.T_base_part) +
+  lines.push_back("  LOCAL PERS wobjdata wSole := [FALSE,TRUE,\"\"," + rapid_pose(cell.T_base_part) +
                   ",[[0,0,0],[1,0,0,0]]];");
   if (blending) {
     // The proportions of the predefined zones (z10 = [FALSE,10,15,15,1.5,15,1.5]).

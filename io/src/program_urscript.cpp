@@ -36,14 +36,6 @@ std::string join(const std::vector<std::string>& lines) {
   return text;
 }
 
-std::string pose_literal(const Eigen::Isometry3d& T) {
-  const Eigen::Vector3d p = T.translation() / 1000.0;
-  const Eigen::Vector3d r = kinematics::to_rotation_vector(T.linear());
-  return "p[" + fixed(p.x(), kMetreDecimals) + ", " + fixed(p.y(), kMetreDecimals) + ", " +
-         fixed(p.z(), kMetreDecimals) + ", " + fixed(r.x(), kRadianDecimals) + ", " +
-         fixed(r.y(), kRadianDecimals) + ", " + fixed(r.z(), kRadianDecimals) + "]";
-}
-
 void add_thread(std::vector<std::string>& lines, const std::string& thread, double sleep_s,
                 int output, bool on) {
   lines.push_back("  thread " + thread + "():");
@@ -53,6 +45,14 @@ void add_thread(std::vector<std::string>& lines, const std::string& thread, doub
 }
 
 }  // namespace
+
+std::string urscript_pose(const Eigen::Isometry3d& T) {
+  const Eigen::Vector3d p = T.translation() / 1000.0;
+  const Eigen::Vector3d r = kinematics::to_rotation_vector(T.linear());
+  return "p[" + fixed(p.x(), kMetreDecimals) + ", " + fixed(p.y(), kMetreDecimals) + ", " +
+         fixed(p.z(), kMetreDecimals) + ", " + fixed(r.x(), kRadianDecimals) + ", " +
+         fixed(r.y(), kRadianDecimals) + ", " + fixed(r.z(), kRadianDecimals) + "]";
+}
 
 bool is_universal_robot(const kinematics::Robot& robot) {
   return robot.vendor == "ur" || robot.vendor == "universal_robots";
@@ -85,7 +85,7 @@ ProgramSet write_urscript(const ProgramPlan& plan, const kinematics::Robot& robo
   std::vector<std::string> lines;
   for (const std::string& line : header) lines.push_back("# " + line);
   lines.push_back("def " + name + "():");
-  lines.push_back("  set_tcp(" + pose_literal(cell.T_flange_tcp) + ")");
+  lines.push_back("  set_tcp(" + urscript_pose(cell.T_flange_tcp) + ")");
   lines.push_back("  set_digital_out(" + std::to_string(output) + ", False)");
   add_thread(lines, "gun_on", plan.gun_on.move == 0 ? 0 : plan.gun_on.after_start_s, output, true);
   add_thread(lines, "gun_off", plan.gun_off.move == 0 ? 0 : plan.gun_off.after_start_s, output, false);
@@ -111,7 +111,7 @@ ProgramSet write_urscript(const ProgramPlan& plan, const kinematics::Robot& robo
       blend_m = std::min(options.blend_mm, room) / 1000.0;
     }
     const bool process = row.segment == kinematics::Segment::process;
-    lines.push_back(std::string("  ") + (process ? "movep(" : "movel(") + pose_literal(row.T_base_tcp) +
+    lines.push_back(std::string("  ") + (process ? "movep(" : "movel(") + urscript_pose(row.T_base_tcp) +
                     ", a=" + kToolAcceleration + ", v=" + fixed(row.speed_mm_s / 1000.0, 6) +
                     ", r=" + fixed(blend_m, kMetreDecimals) + ")");
   }

@@ -54,6 +54,17 @@ inline constexpr int kRadianDecimals = 8;
 /// "X 1.000 Y 2.000 Z 3.000 mm, A 0.0000 B 0.0000 C 0.0000 deg" (Z-Y'-X'' Euler angles).
 std::string pose_text(const Eigen::Isometry3d& T);
 
+// A frame in each controller's own notation (the programs' header comments and
+// io::vendor_frame_lines).
+/// KUKA FRAME "{X 1.000,Y 2.000,Z 3.000,A 0.0000,B 0.0000,C 0.0000}" (BASE_DATA, TOOL_DATA).
+std::string krl_frame(const Eigen::Isometry3d& T);
+/// ABB pose "[[x,y,z],[q1,q2,q3,q4]]" (mm, quaternion w first), as in wobjdata and tooldata.
+std::string rapid_pose(const Eigen::Isometry3d& T);
+/// URScript pose "p[x, y, z, rx, ry, rz]" (m, rotation vector in rad).
+std::string urscript_pose(const Eigen::Isometry3d& T);
+/// Fanuc frame as three remarks "LABEL X .. Y ..", "LABEL Z .. W ..", "LABEL P .. R .." (mm, deg).
+std::vector<std::string> fanuc_frame_remarks(const std::string& label, const Eigen::Isometry3d& T);
+
 // ---- the plan every writer formats (program_plan.cpp) ----------------------------------------
 
 /// One trajectory row = one Cartesian move of every program, in order.

@@ -1,4 +1,5 @@
 // The small commands: sample, ik, robots.
+#include "csv_table.hpp"
 #include "exit_code.hpp"
 
 #include "solepath/geometry/sample_sole.hpp"
@@ -29,18 +30,6 @@ fs::path rim_path_for(const fs::path& mesh_path) {
   fs::path rim = mesh_path;
   rim.replace_extension(".rim.csv");
   return rim;
-}
-
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream stream(line);
-  std::string cell;
-  while (std::getline(stream, cell, ',')) {
-    while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
-    while (!cell.empty() && cell.front() == ' ') cell.erase(0, 1);
-    cells.push_back(cell);
-  }
-  return cells;
 }
 
 }  // namespace
@@ -122,17 +111,9 @@ int solve_ik_command(const IkRequest& request) {
       }
       std::vector<double> v;
       for (const auto& cell : cells) {
-        std::size_t used = 0;
-        double value = 0;
-        try {
-          value = std::stod(cell, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used == 0 || used != cell.size() || !std::isfinite(value)) {
-          throw ConfigError(where + ": '" + cell + "' is not a finite number");
-        }
-        v.push_back(value);
+        const std::optional<double> value = parse_finite_number(cell);
+        if (!value) throw ConfigError(where + ": '" + cell + "' is not a finite number");
+        v.push_back(*value);
       }
       // A quaternion typed to a few digits is accepted and normalised; one far from unit length
       // is a mistake (e.g. the columns in another order).

@@ -556,6 +556,12 @@ void resolve_exclusive_pairs(const Reader& reader, const std::string& origin, Jo
   };
   exclusive(pairs[0], config.resample.spacing_mm, config.resample.points);
   exclusive(pairs[1], config.trajectory.speed_mm_s, config.trajectory.sample_time_s);
+  // Lists: set = not empty (part_pose's "auto" reads as empty, so it never conflicts).
+  const ExclusivePair& poses = pairs[2];
+  if (!config.cell.part_pose.empty() && !config.cell.mesh_pose.empty()) {
+    throw ConfigError(origin + ": set '" + poses.section + "." + poses.a + "' or '" + poses.section +
+                      "." + poses.b + "', not both");
+  }
 }
 
 JobConfig load_job_unchecked(const std::optional<std::string>& job_file,
@@ -658,7 +664,8 @@ std::vector<OptionRow> option_rows(const std::string& section) {
 
 std::vector<ExclusivePair> exclusive_pairs() {
   return {{std::string(names::kResample), "spacing_mm", "points"},
-          {std::string(names::kTrajectory), "speed_mm_s", "sample_time_s"}};
+          {std::string(names::kTrajectory), "speed_mm_s", "sample_time_s"},
+          {"cell", "part_pose", "mesh_pose"}};
 }
 
 std::vector<std::string> derived_sources(const std::string& section) {

@@ -155,6 +155,31 @@ int main(int argc, char** argv) {
                      "TCP poses with --tool (default stdin)");
   ik_cmd->add_option("--tool", ik.tool, "flange -> TCP as x y z A B C (mm, deg)")->expected(6);
 
+  CalibrateRequest calibration;
+  auto* calibrate_cmd = app.add_subcommand(
+      "calibrate", "measure the cell: part, tcp or scanner; prints a YAML snippet for the job");
+  calibrate_cmd->require_subcommand(1);
+  const std::string noise_help = "per-axis standard deviation of a measured point, mm";
+  auto* calibrate_part = calibrate_cmd->add_subcommand(
+      "part", "cell.mesh_pose from 3 touched points (origin, +x, xy plane) or known points");
+  calibrate_part->add_option("--points", calibration.points,
+                             "CSV x_mm,y_mm,z_mm (base) [,part_x_mm,part_y_mm,part_z_mm (mesh)]")
+      ->required();
+  auto* calibrate_tcp = calibrate_cmd->add_subcommand(
+      "tcp", "tool.tcp from >= 4 flange poses touching one point (4-point; 6-point with --axis)");
+  calibrate_tcp->add_option("--poses", calibration.poses, "CSV x_mm,y_mm,z_mm,a_deg,b_deg,c_deg")
+      ->required();
+  calibrate_tcp->add_option("--axis", calibration.axis,
+                            "CSV axis,x_mm,y_mm,z_mm,a_deg,b_deg,c_deg: the point on the tool's +z / +x");
+  auto* calibrate_scanner = calibrate_cmd->add_subcommand(
+      "scanner", "cell.scanner_pose from >= 3 points measured by the scanner and the robot");
+  calibrate_scanner->add_option(
+      "--pairs", calibration.pairs,
+      "CSV scanner_x_mm,scanner_y_mm,scanner_z_mm,base_x_mm,base_y_mm,base_z_mm")->required();
+  for (auto* command : {calibrate_part, calibrate_tcp, calibrate_scanner}) {
+    command->add_option("--noise-mm", calibration.noise_mm, noise_help)->capture_default_str();
+  }
+
   app.add_subcommand("robots", "list the robot presets with their parameters and limits");
 
   HelpRequest help;
@@ -187,5 +212,9 @@ int main(int argc, char** argv) {
   if (sample_cmd->parsed()) return make_sample(sample);
   if (ik_cmd->parsed()) return solve_ik_command(ik);
   if (help_cmd->parsed()) return print_help(help);
+  if (calibrate_cmd->parsed()) {
+    calibration.what = calibrate_part->parsed() ? "part" : calibrate_tcp->parsed() ? "tcp" : "scanner";
+    return calibrate(calibration);
+  }
   return list_robots();
 }

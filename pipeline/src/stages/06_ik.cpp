@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <string>
 
 namespace solepath::pipeline {
 
@@ -61,6 +63,26 @@ kinematics::JointPath place_and_solve(ChainState& state, kinematics::Spin spin) 
   return std::move(placement.path);
 }
 
+/// cell.mesh_pose, or for a scan cell.scanner_pose (docs/calibration.md): the calibrated frame of
+/// the mesh's coordinates in the base and the key it came from; nullopt when neither applies.
+struct CalibratedMeshPose {
+  Eigen::Isometry3d T_base_mesh;
+  std::string key;
+};
+std::optional<CalibratedMeshPose> calibrated_mesh_pose(const ChainState& state) {
+  const CellConfig& cell = state.config.cell;
+  if (state.imported.kind == "scan" && !cell.scanner_pose.empty()) {
+    if (!cell.part_pose.empty()) {
+      throw ConfigError("cell.part_pose and cell.scanner_pose both place this scan: set one of them");
+    }
+    return CalibratedMeshPose{pose_from_xyzabc(cell.scanner_pose, "cell.scanner_pose"), "scanner_pose"};
+  }
+  if (!cell.mesh_pose.empty()) {
+    return CalibratedMeshPose{pose_from_xyzabc(cell.mesh_pose, "cell.mesh_pose"), "mesh_pose"};
+  }
+  return std::nullopt;
+}
+
 class IkStage final : public Stage {
  public:
   std::string_view name() const override { return names::kIk; }
@@ -75,14 +97,22 @@ class IkStage final : public Stage {
     state.report[names::kRobotSection] = robot_section(state.robot);
     const kinematics::Spin spin =
         state.tools.spin_free ? kinematics::Spin::free : kinematics::Spin::fixed;
-    if (state.config.cell.part_pose.empty()) {
+    if (const auto calibrated = calibrated_mesh_pose(state)) {
+      // T_base_sole = T_base_mesh * T_mesh_sole: the sole frame orient found, carried into the base.
+      state.cell.T_base_part = calibrated->T_base_mesh * state.frame.T_mesh_sole;
+      state.report[names::kCellSection] = {{"part_pose_base", pose_json(state.cell.T_base_part)},
+                                           {"tcp_flange", pose_json(state.cell.T_flange_tcp)},
+                                           {"placement", calibrated->key},
+                                           {"mesh_pose_base", pose_json(calibrated->T_base_mesh)}};
+    } else if (state.config.cell.part_pose.empty()) {
       state.joints = place_and_solve(state, spin);
       return;
+    } else {
+      state.cell.T_base_part = pose_from_xyzabc(state.config.cell.part_pose, "cell.part_pose");
+      state.report[names::kCellSection] = {{"part_pose_base", pose_json(state.cell.T_base_part)},
+                                           {"tcp_flange", pose_json(state.cell.T_flange_tcp)},
+                                           {"placement", "config"}};
     }
-    state.cell.T_base_part = pose_from_xyzabc(state.config.cell.part_pose, "cell.part_pose");
-    state.report[names::kCellSection] = {{"part_pose_base", pose_json(state.cell.T_base_part)},
-                                         {"tcp_flange", pose_json(state.cell.T_flange_tcp)},
-                                         {"placement", "config"}};
     state.joints = kinematics::solve_ik(state.tools.T_part_tcp, state.robot, state.cell,
                                         state.config.ik, spin);
   }

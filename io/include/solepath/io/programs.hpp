@@ -63,6 +63,17 @@ std::vector<std::string> default_formats(const kinematics::Robot& robot);
 /// A valid identifier for every target language, from a file stem ("paper-sole 2" -> "paper_sole_2").
 std::string program_identifier(const std::string& stem);
 
+/// What a frame given to vendor_frame_lines is: a base (user frame, work object) in the robot
+/// base, or a tool on the flange.
+enum class FrameRole { base, tool };
+
+/// `T` as each controller's own frame data, one line per vendor, for comments (the calibrate
+/// commands): KUKA BASE_DATA[1] / TOOL_DATA[1] (A,B,C Z-Y'-X''), ABB wobjdata's uframe /
+/// tooldata's tframe (quaternion w first), Fanuc UFRAME[1] / UTOOL[1] (W,P,R fixed X-Y-Z), UR
+/// feature / TCP (m, rotation vector). Entry 1 is the one the programs select. mm and deg as the
+/// programs print them.
+std::vector<std::string> vendor_frame_lines(const Eigen::Isometry3d& T, FrameRole role);
+
 /// What every program's header comment names (no dates, so golden files stay still).
 struct ProgramContext {
   std::string version;        ///< solepath's version; on the first header line only

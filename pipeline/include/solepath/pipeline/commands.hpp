@@ -112,6 +112,22 @@ struct IkRequest {
 };
 int solve_ik_command(const IkRequest& request);
 
+/// `calibrate part --points FILE`, `calibrate tcp --poses FILE [--axis FILE]`, `calibrate
+/// scanner --pairs FILE` (docs/calibration.md): on stdout only a YAML snippet for the job
+/// (cell.mesh_pose, tool.tcp, cell.scanner_pose) with the controllers' frame data as comments;
+/// the residuals on stderr. Exit 3 for a file that cannot be read or has other columns, 2 for a
+/// bad --noise-mm, 4 for data that cannot determine the result (too few or collinear points,
+/// poses too alike, a residual far above the noise), with nothing on stdout.
+struct CalibrateRequest {
+  std::string what;                  ///< "part", "tcp" or "scanner"
+  std::string points;                ///< part: x_mm,y_mm,z_mm [,part_x_mm,part_y_mm,part_z_mm]
+  std::string poses;                 ///< tcp: x_mm,y_mm,z_mm,a_deg,b_deg,c_deg flange poses
+  std::optional<std::string> axis;   ///< tcp: axis,x_mm,...,c_deg, axis z or x
+  std::string pairs;                 ///< scanner: scanner_x_mm,...,base_z_mm
+  double noise_mm = 0.2;             ///< kinematics::CalibrationOptions::noise_mm
+};
+int calibrate(const CalibrateRequest& request);
+
 int list_robots();
 
 /// The version string "X.Y.Z".

@@ -33,15 +33,25 @@ struct CellConfig {
   /// The box every TCP position must stay in, base frame, [xmin, ymin, zmin, xmax, ymax, zmax]
   /// in mm; empty = no workspace limit. Checked before export (docs/safety.md).
   std::vector<double> workspace_mm;
+  // ---- calibrated frames (docs/calibration.md, `solepath calibrate`)
+  /// T_base_mesh: where the mesh's own coordinates lie in the base, [x, y, z, A, B, C]; then
+  /// T_base_sole = T_base_mesh * T_mesh_sole. Empty = not set; exclusive with part_pose.
+  std::vector<double> mesh_pose;
+  /// T_base_scanner: a scan's mesh pose (its points are in the scanner's frame); used for scans
+  /// only, for a mesh file mesh_pose is. Empty = not set.
+  std::vector<double> scanner_pose;
+  // ---- end of calibrated frames
   void validate() const;
 };
 
 template <typename Self, typename Visitor>
   requires std::same_as<std::remove_const_t<Self>, CellConfig>
 void visit_fields(Self& o, Visitor& v) {
-  v.numbers({"part_pose", "mm, deg", "the sole frame in the robot base as [x, y, z, A, B, C] (Z-Y'-X''), or auto: ik places it on the table in front of the robot with the largest margin"}, o.part_pose, options::ListShape{6, true, "auto"}, options::kFinite);
+  v.numbers({"part_pose", "mm, deg", "the sole frame in the robot base as [x, y, z, A, B, C] (Z-Y'-X''), or auto: ik places it on the table in front of the robot with the largest margin (unless mesh_pose, or for a scan scanner_pose, is set)"}, o.part_pose, options::ListShape{6, true, "auto"}, options::kFinite);
   visit_fields(o.placement, v);
   v.numbers({"workspace_mm", "mm", "the box every TCP position must stay in, base frame, [xmin, ymin, zmin, xmax, ymax, zmax]; empty = none"}, o.workspace_mm, options::ListShape{6, true}, options::kFinite);
+  v.numbers({"mesh_pose", "mm, deg", "where the mesh's own coordinates lie in the robot base, [x, y, z, A, B, C] (`solepath calibrate part`); the sole frame is then this times the frame orient finds; only one of part_pose and mesh_pose; empty = not set"}, o.mesh_pose, options::ListShape{6, true}, options::kFinite);
+  v.numbers({"scanner_pose", "mm, deg", "the scanner's frame in the robot base (`solepath calibrate scanner`): a scan's mesh pose, used for scans in place of mesh_pose; empty = not set"}, o.scanner_pose, options::ListShape{6, true}, options::kFinite);
 }
 
 struct ToolConfig {
@@ -107,7 +117,8 @@ struct OptionRow {
 /// the field tables with the defaults of a JobConfig{}. Throws ConfigError for an unknown section.
 std::vector<OptionRow> option_rows(const std::string& section = {});
 /// Two options of one section of which only one may be set (the other is 0 in the effective
-/// config): resample.spacing_mm / points, trajectory.speed_mm_s / sample_time_s.
+/// config): resample.spacing_mm / points, trajectory.speed_mm_s / sample_time_s; and the lists
+/// cell.part_pose / mesh_pose (the other is empty: part_pose's "auto" then means not set).
 struct ExclusivePair {
   std::string section, a, b;
 };
