@@ -259,8 +259,6 @@ NoisyFitStats noisy_fit_errors(const Eigen::Vector3d& low, const Eigen::Vector3d
     stats.worst_mm = std::max(stats.worst_mm, ours);
     stats.mean_mm += ours / kTrials;
   }
-  RecordProperty("worst_error_mm", std::to_string(stats.worst_mm));
-  RecordProperty("mean_error_mm", std::to_string(stats.mean_mm));
   return stats;
 }
 
