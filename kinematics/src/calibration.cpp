@@ -9,6 +9,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 namespace solepath::kinematics {
 
@@ -252,6 +253,15 @@ TcpOrientation calibrate_tcp_orientation(const TcpCalibration& position,
     throw std::runtime_error("the orientation needs at least one pose with the point on the tool's "
                              "+z axis and one on its +x side, got " + std::to_string(count_z) +
                              " z and " + std::to_string(count_x) + " x");
+  }
+  // Unit directions that largely cancel (the mean's length below 0.5: 60 deg apart and more)
+  // are poses moved the wrong way, not noise.
+  for (const auto& [sum, count, name] : {std::tuple{sum_z, count_z, "z"}, std::tuple{sum_x, count_x, "x"}}) {
+    if (!(sum.norm() >= 0.5 * count)) {
+      throw std::runtime_error(std::string("the ") + name + " poses put the point in different "
+                               "directions from the tip: move the tool along its own +" + name +
+                               " each time, the point ahead of it");
+    }
   }
   const Eigen::Vector3d z = sum_z.normalized();
   const Eigen::Vector3d x_measured = sum_x.normalized();

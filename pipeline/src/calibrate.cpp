@@ -107,7 +107,12 @@ int calibrate_part(const CalibrateRequest& request, const CalibrationOptions& op
   }
   const kinematics::FrameCalibration fit =
       with_part ? kinematics::fit_frame(part, base, options) : kinematics::three_point_frame(base, options);
-  print_residuals("calibrate part", "point", fit.residuals, options);
+  if (with_part) {
+    print_residuals("calibrate part", "point", fit.residuals, options);
+  } else {
+    std::cerr << "calibrate part: three-point frame: three points fix it exactly, so there is no "
+                 "residual to check (known points with part_x_mm,part_y_mm,part_z_mm give one)\n";
+  }
   out << "# solepath calibrate part --points " << io::one_line(request.points) << ": T_base_mesh, "
             << (with_part ? "least-squares fit of " + std::to_string(base.size()) + " points"
                           : std::string("three-point frame"))

@@ -324,11 +324,18 @@ Eigen::Isometry3d angled_gun() {
   return pose({40, -15, 180}, {0.3, 1, 0}, 25 * deg);
 }
 
+const Eigen::Vector3d kFixedPoint(820, -130, 240);
+
+/// Four touches of kFixedPoint, tilted 20 to 30 deg in four directions and spun.
+std::vector<Eigen::Isometry3d> four_touches(const Eigen::Isometry3d& T_flange_tcp) {
+  return touching_poses(T_flange_tcp, kFixedPoint, {30 * deg, 20 * deg, 30 * deg, 25 * deg},
+                        {0, 60 * deg, -45 * deg, 120 * deg});
+}
+
 TEST(TcpCalibration, ExactPosesGiveTheExactTip) {
   const Eigen::Isometry3d T_flange_tcp = angled_gun();
-  const Eigen::Vector3d point(820, -130, 240);
-  const auto poses = touching_poses(T_flange_tcp, point, {30 * deg, 20 * deg, 30 * deg, 25 * deg},
-                                    {0, 60 * deg, -45 * deg, 120 * deg});
+  const Eigen::Vector3d point = kFixedPoint;
+  const auto poses = four_touches(T_flange_tcp);
   const TcpCalibration tcp = calibrate_tcp_position(poses, {});
   EXPECT_LT((tcp.p_flange_tcp - T_flange_tcp.translation()).cwiseAbs().maxCoeff(), kExact);
   EXPECT_LT((tcp.p_base_point - point).cwiseAbs().maxCoeff(), kExact);
@@ -398,9 +405,7 @@ Eigen::Isometry3d moved_along_tool(const Eigen::Isometry3d& touching, const Eige
 
 TEST(TcpCalibration, SixPointOrientationExact) {
   const Eigen::Isometry3d T_flange_tcp = angled_gun();
-  const Eigen::Vector3d point(820, -130, 240);
-  const auto poses = touching_poses(T_flange_tcp, point, {30 * deg, 20 * deg, 30 * deg, 25 * deg},
-                                    {0, 60 * deg, -45 * deg, 120 * deg});
+  const auto poses = four_touches(T_flange_tcp);
   const TcpCalibration tcp = calibrate_tcp_position(poses, {});
   // z: moved straight back 120 mm; x: moved 90 mm along -x and 20 mm back (still in xz, +x side).
   const std::vector<AxisPose> axis = {
@@ -413,9 +418,7 @@ TEST(TcpCalibration, SixPointOrientationExact) {
 
 TEST(TcpCalibration, SixPointOrientationRefusesMissingOrDegenerateAxes) {
   const Eigen::Isometry3d T_flange_tcp = angled_gun();
-  const Eigen::Vector3d point(820, -130, 240);
-  const auto poses = touching_poses(T_flange_tcp, point, {30 * deg, 20 * deg, 30 * deg, 25 * deg},
-                                    {0, 60 * deg, -45 * deg, 120 * deg});
+  const auto poses = four_touches(T_flange_tcp);
   const TcpCalibration tcp = calibrate_tcp_position(poses, {});
   const Eigen::Isometry3d along_z = moved_along_tool(poses[0], T_flange_tcp, Eigen::Vector3d::UnitZ(), 120);
   const Eigen::Isometry3d along_x = moved_along_tool(poses[0], T_flange_tcp, Eigen::Vector3d::UnitX(), 100);
@@ -424,6 +427,10 @@ TEST(TcpCalibration, SixPointOrientationRefusesMissingOrDegenerateAxes) {
   // The point 3 mm from the tip: too short a lever.
   const Eigen::Isometry3d near = moved_along_tool(poses[0], T_flange_tcp, Eigen::Vector3d::UnitZ(), 3);
   EXPECT_THROW(calibrate_tcp_orientation(tcp, {{ToolAxis::z, near}, {ToolAxis::x, along_x}}, {}),
+               std::runtime_error);
+  // Two z poses with the point ahead and behind: moved the wrong way once.
+  const Eigen::Isometry3d behind = moved_along_tool(poses[0], T_flange_tcp, -Eigen::Vector3d::UnitZ(), 120);
+  EXPECT_THROW(calibrate_tcp_orientation(tcp, {{ToolAxis::z, along_z}, {ToolAxis::z, behind}, {ToolAxis::x, along_x}}, {}),
                std::runtime_error);
   // x taken along z.
   EXPECT_THROW(calibrate_tcp_orientation(tcp, {{ToolAxis::z, along_z}, {ToolAxis::x, along_z}}, {}),
