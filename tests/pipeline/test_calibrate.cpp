@@ -82,14 +82,15 @@ void expect_pose(const std::vector<double>& got, const Eigen::Isometry3d& truth)
 }
 
 /// The snippet is comments and YAML only; the residual report is on stderr.
-void expect_clean_snippet(const CliResult& r, const std::string& section) {
+void expect_clean_snippet(const CliResult& r, const std::string& section,
+                          const std::string& report = "residual rms") {
   std::istringstream lines(r.out);
   std::string line;
   while (std::getline(lines, line)) {
     EXPECT_TRUE(line.rfind("#", 0) == 0 || line.rfind(section + ":", 0) == 0 || line.rfind("  ", 0) == 0)
         << line;
   }
-  EXPECT_NE(r.err.find("residual rms"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(report), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("KUKA"), std::string::npos);
   EXPECT_NE(r.out.find("ABB"), std::string::npos);
   EXPECT_NE(r.out.find("Fanuc"), std::string::npos);
@@ -107,7 +108,7 @@ TEST(CalibrateCli, PartThreePointSnippetIsTheTrueMeshPose) {
   }
   const CliResult r = cli("calibrate part --points '" + write(dir, "points.csv", text).string() + "'", "calibrate_part3");
   ASSERT_EQ(r.code, 0) << r.err;
-  expect_clean_snippet(r, "cell");
+  expect_clean_snippet(r, "cell", "no residual");
   EXPECT_NE(r.out.find("BASE_DATA[1]="), std::string::npos);
   expect_pose(job_of(dir, r.out).cell.mesh_pose, kTruePart);
   EXPECT_TRUE(job_of(dir, r.out).cell.part_pose.empty());
@@ -243,55 +244,76 @@ std::vector<std::vector<std::string>> csv_cells(const std::filesystem::path& fil
   return rows;
 }
 
-TEST(CalibrateCli, RunWithMeshPoseEqualsRunWithTheEquivalentPartPose) {
-  // The sole's pose chosen, the mesh pose that puts it there computed here from the sole frame
-  // orient found (report.json orient.T_mesh_sole): T_base_mesh = T_base_sole * T_mesh_sole^-1.
-  const auto dir = own_dir("calibrate_mesh_pose");
-  const std::vector<double> part_pose = {164.5, -505.75, 221, -157.5, 0, 0};
-  const std::string job = "-c samples/paper.yaml";
-  const CliResult a = cli("run samples/paper_sole.stl " + job + " --set 'cell.part_pose=[164.5,-505.75,221,-157.5,0,0]' -o '" +
-                              (dir / "part").string() + "'",
-                          "mesh_pose_part");
-  ASSERT_EQ(a.code, 0) << a.err;
-  const Json report = Json::parse(read_file(dir / "part" / "report.json"));
+/// Runs the paper case with `sets` into dir/name; returns report.json.
+Json run_paper(const std::filesystem::path& dir, const std::string& name, const std::string& sets) {
+  const CliResult r = cli("run samples/paper_sole.stl -c samples/paper.yaml " + sets + " -o '" + (dir / name).string() + "'",
+                          "mesh_pose_" + name);
+  EXPECT_EQ(r.code, 0) << r.err;
+  return Json::parse(read_file(dir / name / "report.json"));
+}
+
+Eigen::Isometry3d T_mesh_sole_of(const Json& report) {
   const auto& m = report["orient"]["T_mesh_sole"];
-  Eigen::Isometry3d T_mesh_sole = Eigen::Isometry3d::Identity();
-  T_mesh_sole.translation() = Eigen::Vector3d(m[0].get<double>(), m[1].get<double>(), m[2].get<double>());
-  T_mesh_sole.linear() =
-      Eigen::Quaterniond(m[3].get<double>(), m[4].get<double>(), m[5].get<double>(), m[6].get<double>())
-          .toRotationMatrix();
-  const Eigen::Isometry3d T_base_mesh = pose(part_pose) * T_mesh_sole.inverse();
-  const std::vector<double> abc = abc_of(T_base_mesh.linear());
-  const Eigen::Vector3d t = T_base_mesh.translation();
-  const std::string mesh_pose = "[" + full(t.x()) + "," + full(t.y()) + "," + full(t.z()) + "," + full(abc[0]) +
-                                "," + full(abc[1]) + "," + full(abc[2]) + "]";
-  const CliResult b = cli("run samples/paper_sole.stl " + job + " --set 'cell.mesh_pose=" + mesh_pose + "' -o '" +
-                              (dir / "mesh").string() + "'",
-                          "mesh_pose_mesh");
-  ASSERT_EQ(b.code, 0) << b.err;
-  const Json mesh_report = Json::parse(read_file(dir / "mesh" / "report.json"));
-  EXPECT_EQ(mesh_report["cell"]["placement"], "mesh_pose");
-  const auto rows_a = csv_cells(dir / "part" / "trajectory.csv");
-  const auto rows_b = csv_cells(dir / "mesh" / "trajectory.csv");
-  ASSERT_EQ(rows_a.size(), rows_b.size());
-  ASSERT_GT(rows_a.size(), 100u);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(m[0].get<double>(), m[1].get<double>(), m[2].get<double>());
+  T.linear() = Eigen::Quaterniond(m[3].get<double>(), m[4].get<double>(), m[5].get<double>(), m[6].get<double>())
+                   .toRotationMatrix();
+  return T;
+}
+
+std::string list_of(const Eigen::Isometry3d& T) {
+  const std::vector<double> abc = abc_of(T.linear());
+  const Eigen::Vector3d t = T.translation();
+  return "[" + full(t.x()) + "," + full(t.y()) + "," + full(t.z()) + "," + full(abc[0]) + "," + full(abc[1]) +
+         "," + full(abc[2]) + "]";
+}
+
+/// The largest difference between the numbers of two trajectory.csv files; their text cells
+/// (header, segment names) must be equal.
+double trajectory_difference(const std::filesystem::path& a, const std::filesystem::path& b) {
+  const auto rows_a = csv_cells(a), rows_b = csv_cells(b);
+  EXPECT_EQ(rows_a.size(), rows_b.size());
+  EXPECT_GT(rows_a.size(), 100u);
   double worst = 0;
-  for (std::size_t i = 0; i < rows_a.size(); ++i) {
-    ASSERT_EQ(rows_a[i].size(), rows_b[i].size()) << "row " << i;
-    for (std::size_t k = 0; k < rows_a[i].size(); ++k) {
+  for (std::size_t i = 0; i < std::min(rows_a.size(), rows_b.size()); ++i) {
+    EXPECT_EQ(rows_a[i].size(), rows_b[i].size()) << "row " << i;
+    for (std::size_t k = 0; k < std::min(rows_a[i].size(), rows_b[i].size()); ++k) {
       char* end_a = nullptr;
       char* end_b = nullptr;
       const double va = std::strtod(rows_a[i][k].c_str(), &end_a), vb = std::strtod(rows_b[i][k].c_str(), &end_b);
       if (*end_a != '\0' || *end_b != '\0' || rows_a[i][k].empty()) {
-        EXPECT_EQ(rows_a[i][k], rows_b[i][k]) << "row " << i << " column " << k;  // header, segment
+        EXPECT_EQ(rows_a[i][k], rows_b[i][k]) << "row " << i << " column " << k;
       } else {
         worst = std::max(worst, std::abs(va - vb));
       }
     }
   }
-  // The two part poses differ by the rounding of one product of transforms (1e-13 mm): the
-  // trajectories by no more than the FK/IK round trip's tolerance.
-  EXPECT_LT(worst, tol::fk_ik_mm) << "largest difference in trajectory.csv";
+  return worst;
+}
+
+TEST(CalibrateCli, RunWithMeshPoseEqualsRunWithTheEquivalentPartPose) {
+  // The sole's pose chosen; the mesh pose that puts it there computed here from the sole frame
+  // orient found (report.json orient.T_mesh_sole): T_base_mesh = T_base_sole * T_mesh_sole^-1.
+  const auto dir = own_dir("calibrate_mesh_pose");
+
+  // Turned about z: composing in the wrong order would move the sole. With frames.spin: fixed,
+  // since the optimal spin of a round nozzle is a near tie that the last bit of the part pose
+  // can tip (the two poses differ by the rounding of a product, 1e-13 mm).
+  const std::string turned = "[164.5,-505.75,221,-157.5,0,0]";
+  const Json part = run_paper(dir, "turned_part", "--set frames.spin=fixed --set 'cell.part_pose=" + turned + "'");
+  const Eigen::Isometry3d T_base_mesh = pose({164.5, -505.75, 221, -157.5, 0, 0}) * T_mesh_sole_of(part).inverse();
+  const Json mesh = run_paper(dir, "turned_mesh", "--set frames.spin=fixed --set 'cell.mesh_pose=" + list_of(T_base_mesh) + "'");
+  EXPECT_EQ(mesh["cell"]["placement"], "mesh_pose");
+  EXPECT_LT(trajectory_difference(dir / "turned_part" / "trajectory.csv", dir / "turned_mesh" / "trajectory.csv"),
+            tol::across_threads);
+
+  // Not turned, every product is exact (identity rotations, the sole frame's translation float32
+  // data and the pose a round number): the default job, spin chosen by ik, gives the very same
+  // trajectory.csv.
+  const Json straight = run_paper(dir, "straight_part", "--set 'cell.part_pose=[300,-450,221,0,0,0]'");
+  const Eigen::Isometry3d T_base_mesh_straight = pose({300, -450, 221, 0, 0, 0}) * T_mesh_sole_of(straight).inverse();
+  run_paper(dir, "straight_mesh", "--set 'cell.mesh_pose=" + list_of(T_base_mesh_straight) + "'");
+  EXPECT_EQ(read_file(dir / "straight_part" / "trajectory.csv"), read_file(dir / "straight_mesh" / "trajectory.csv"));
 }
 
 }  // namespace
