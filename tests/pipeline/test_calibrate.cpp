@@ -244,9 +244,11 @@ std::vector<std::vector<std::string>> csv_cells(const std::filesystem::path& fil
   return rows;
 }
 
-/// Runs the paper case with `sets` into dir/name; returns report.json.
+/// Runs the paper case with `sets` into dir/name, one program format (the others add time, not
+/// evidence); returns report.json.
 Json run_paper(const std::filesystem::path& dir, const std::string& name, const std::string& sets) {
-  const CliResult r = cli("run samples/paper_sole.stl -c samples/paper.yaml " + sets + " -o '" + (dir / name).string() + "'",
+  const CliResult r = cli("run samples/paper_sole.stl -c samples/paper.yaml --set 'export.formats=[krl]' " + sets +
+                              " -o '" + (dir / name).string() + "'",
                           "mesh_pose_" + name);
   EXPECT_EQ(r.code, 0) << r.err;
   return Json::parse(read_file(dir / name / "report.json"));
