@@ -3,6 +3,7 @@
 // 2, data that cannot determine a frame 4 with nothing on stdout. And cell.mesh_pose: a run with
 // it equals the run with the part pose it implies.
 #include "pipeline/run_cli.hpp"
+#include "scan_fixtures.hpp"
 
 #include "solepath/pipeline/config.hpp"
 
@@ -316,6 +317,41 @@ TEST(CalibrateCli, RunWithMeshPoseEqualsRunWithTheEquivalentPartPose) {
   const Eigen::Isometry3d T_base_mesh_straight = pose({300, -450, 221, 0, 0, 0}) * T_mesh_sole_of(straight).inverse();
   run_paper(dir, "straight_mesh", "--set 'cell.mesh_pose=" + list_of(T_base_mesh_straight) + "'");
   EXPECT_EQ(read_file(dir / "straight_part" / "trajectory.csv"), read_file(dir / "straight_mesh" / "trajectory.csv"));
+}
+
+// Cut from CI: two scan imports (Poisson reconstruction) take about 10 s each in release. Run it
+// with `build/tests/pipeline_tests --gtest_also_run_disabled_tests
+// --gtest_filter='CalibrateCli.DISABLED_*'` after changing how a scan is placed.
+TEST(CalibrateCli, DISABLED_ScanUsesScannerPoseAndRefusesItBesidePartPose) {
+  // A scan of the paper sole in its own frame, 1 point per mm^2.
+  const auto dir = own_dir("calibrate_scanner_pose");
+  geometry::SampleOptions sole;
+  sole.triangles = 20000;
+  const Scan scan = simulate_scan(geometry::make_sample_sole(sole), 1.0, 0.05, 7);
+  const auto scan_file = write(dir, "scan.pcd", pcd(scan.points));
+  const std::string run = "run '" + scan_file.string() + "' -c samples/paper.yaml --set 'export.formats=[krl]' ";
+  const std::string scanner_pose = "[282.5,-452.75,200,-157.5,0,0]";
+  const CliResult placed = cli(run + "--set 'cell.scanner_pose=" + scanner_pose + "' -o '" + (dir / "placed").string() + "'",
+                               "scanner_pose_placed");
+  ASSERT_EQ(placed.code, 0) << placed.err;
+  const Json report = Json::parse(read_file(dir / "placed" / "report.json"));
+  EXPECT_EQ(report["cell"]["placement"], "scanner_pose");
+  // report.json poses are [x, y, z, qw, qx, qy, qz].
+  const auto& used = report["cell"]["mesh_pose_base"];
+  const Eigen::Isometry3d truth = pose({282.5, -452.75, 200, -157.5, 0, 0});
+  const Eigen::Quaterniond q(truth.linear());
+  EXPECT_NEAR(used[0].get<double>(), 282.5, tol::exact_zero * 1000);
+  EXPECT_NEAR(used[1].get<double>(), -452.75, tol::exact_zero * 1000);
+  EXPECT_NEAR(used[2].get<double>(), 200, tol::exact_zero * 1000);
+  EXPECT_NEAR(std::abs(used[3].get<double>()), std::abs(q.w()), 1e-12);
+  EXPECT_NEAR(std::abs(used[6].get<double>()), std::abs(q.z()), 1e-12);
+
+  const CliResult both = cli(run + "--set 'cell.scanner_pose=" + scanner_pose +
+                                 "' --set 'cell.part_pose=[164.5,-505.75,221,-157.5,0,0]' -o '" +
+                                 (dir / "both").string() + "'",
+                             "scanner_pose_both");
+  EXPECT_EQ(both.code, 2) << both.err;
+  EXPECT_NE(both.err.find("cell.scanner_pose"), std::string::npos) << both.err;
 }
 
 }  // namespace
