@@ -14,7 +14,13 @@ set(ROBOT_PRESETS_CPP ${CMAKE_CURRENT_BINARY_DIR}/robot_presets_data.cpp)
 solepath_embed_files(OUTPUT ${ROBOT_PRESETS_CPP} NAMESPACE solepath::io::detail
   FUNCTION robot_preset_texts KEY_STEM FILES ${ROBOT_PRESET_FILES})
 
-add_library(solepath_io STATIC ${IO_SOURCES} ${ROBOT_PRESETS_CPP})
+# Tool presets likewise, from kinematics/tools/*.yaml: tool_preset_texts().
+file(GLOB TOOL_PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/kinematics/tools/*.yaml)
+set(TOOL_PRESETS_CPP ${CMAKE_CURRENT_BINARY_DIR}/tool_presets_data.cpp)
+solepath_embed_files(OUTPUT ${TOOL_PRESETS_CPP} NAMESPACE solepath::io::detail
+  FUNCTION tool_preset_texts KEY_STEM FILES ${TOOL_PRESET_FILES})
+
+add_library(solepath_io STATIC ${IO_SOURCES} ${ROBOT_PRESETS_CPP} ${TOOL_PRESETS_CPP})
 add_library(solepath::io ALIAS solepath_io)
 target_include_directories(solepath_io PUBLIC include)
 target_link_libraries(solepath_io PUBLIC solepath::geometry solepath::kinematics

@@ -1,5 +1,5 @@
 // The mesh of a sample sole: a structured ring mesh of the solid (top and bottom caps, a
-// vertical wall), watertight, manifold and oriented outward, with about the triangle count asked.
+// vertical wall; the bottom flat at z = 0 or, for a shell, the top lowered), watertight, manifold and oriented outward, with about the triangle count asked.
 #include "sample_sole_parts.hpp"
 
 #include <algorithm>
@@ -212,7 +212,7 @@ MeshPlan plan_mesh(const SampleShape& shape, const Skeleton& skeleton) {
     const double ds = (c - previous).norm();
     perimeter += ds;
     plan.mean_radial += ds * (skeleton_partner(shape, skeleton, c) - c).norm();
-    plan.mean_wall += ds * shape.top(c.x(), c.y());
+    plan.mean_wall += ds * (shape.top(c.x(), c.y()) - shape.bottom(c.x(), c.y()));
     previous = c;
   }
   plan.mean_radial /= perimeter;
@@ -310,17 +310,19 @@ TriMesh detail::sample_mesh(const SampleShape& shape, int triangles) {
   TriMesh mesh;
   mesh.vertices.reserve(2 * plane.size() + static_cast<std::size_t>(n_outline) * (rows - 1));
   mesh.triangles.reserve(2 * cap.size() + 2 * static_cast<std::size_t>(n_outline) * rows);
-  std::vector<double> top_z(plane.size());
+  std::vector<double> top_z(plane.size()), bottom_z(plane.size());
   for (int v = 0; v < n_plane; ++v) {
     top_z[v] = shape.top(plane[v].x(), plane[v].y());
+    bottom_z[v] = shape.bottom(plane[v].x(), plane[v].y());
     mesh.vertices.emplace_back(plane[v].x(), plane[v].y(), top_z[v]);
   }
-  for (int v = 0; v < n_plane; ++v) mesh.vertices.emplace_back(plane[v].x(), plane[v].y(), 0.0);
+  for (int v = 0; v < n_plane; ++v) mesh.vertices.emplace_back(plane[v].x(), plane[v].y(), bottom_z[v]);
   for (int r = 1; r < rows; ++r) {
     const double fraction = static_cast<double>(r) / rows;
     for (int i = 0; i < n_outline; ++i) {
       const int v = outline.index[i];
-      mesh.vertices.emplace_back(plane[v].x(), plane[v].y(), fraction * top_z[v]);
+      mesh.vertices.emplace_back(plane[v].x(), plane[v].y(),
+                                 bottom_z[v] + fraction * (top_z[v] - bottom_z[v]));
     }
   }
   for (const Eigen::Vector3i& f : cap) mesh.triangles.push_back(f);  // top: normal +z

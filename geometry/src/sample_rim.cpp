@@ -22,6 +22,11 @@ constexpr double kPi = std::numbers::pi;
 
 constexpr double kMaxRimSpacing = 0.5;  // mm between true-rim points (DESIGN.md)
 constexpr int kRimPanels = 1024;        // Gauss panels over t for rim lengths (converged: docs)
+// The tread's lug corners bend the rim within a fraction of a millimetre: 8 times as many panels
+// (under 0.1 mm of rim each) keep its length converged as the smooth shapes' is.
+constexpr int kTreadRimPanels = 8 * kRimPanels;
+
+int rim_panels(const SampleShape& shape) { return shape.tread_depth_mm > 0 ? kTreadRimPanels : kRimPanels; }
 constexpr double kRimChordError = 0.5e-3;  // mm: emitted rim polyline vs analytic length
 
 // Gauss-Legendre nodes and weights on [-1, 1], by Newton's method on P_n.
@@ -88,9 +93,10 @@ void check_inset(const SampleShape& shape, double inset_mm) {
 std::vector<double> rim_panel_lengths(const SampleShape& shape, double inset_mm,
                                       const Gauss8& rule) {
   const RimSpeed speed{shape, inset_mm};
-  std::vector<double> cumulative(kRimPanels + 1, 0.0);
-  const double dt = kTwoPi / kRimPanels;
-  for (int k = 0; k < kRimPanels; ++k) {
+  const int panels = rim_panels(shape);
+  std::vector<double> cumulative(panels + 1, 0.0);
+  const double dt = kTwoPi / panels;
+  for (int k = 0; k < panels; ++k) {
     cumulative[k + 1] = cumulative[k] + rule.integrate(speed, k * dt, (k + 1) * dt);
   }
   return cumulative;
@@ -101,7 +107,8 @@ std::vector<double> rim_panel_lengths(const SampleShape& shape, double inset_mm,
 TrueRim rim_at_count(const SampleShape& shape, double inset_mm, const Gauss8& rule,
                      const std::vector<double>& cumulative, int n) {
   const RimSpeed speed{shape, inset_mm};
-  const double dt = kTwoPi / kRimPanels;
+  const int panels = rim_panels(shape);
+  const double dt = kTwoPi / panels;
   TrueRim rim;
   rim.length = cumulative.back();
   rim.points.reserve(n);
@@ -111,7 +118,7 @@ TrueRim rim_at_count(const SampleShape& shape, double inset_mm, const Gauss8& ru
   std::size_t panel = 0;
   for (int i = 0; i < n; ++i) {
     const double target = rim.length * i / n;
-    while (panel + 1 < kRimPanels && cumulative[panel + 1] <= target) ++panel;
+    while (panel + 1 < static_cast<std::size_t>(panels) && cumulative[panel + 1] <= target) ++panel;
     const double t0 = static_cast<double>(panel) * dt;
     double t = t0 + dt * (target - cumulative[panel]) / (cumulative[panel + 1] - cumulative[panel]);
     for (int iteration = 0; iteration < 50; ++iteration) {

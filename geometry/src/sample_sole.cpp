@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -55,12 +56,24 @@ constexpr int kMaxTriangles = 20'000'000;
 constexpr double kMinLength = 100;
 constexpr double kMaxLength = 500;
 
+// The insole's heel cup: an ellipse round the heel, its centre on the centre line at the heel
+// circle's centre (x = heel radius), through the heel tip and the outline at that x. The top
+// rises as ((u - u0) / (1 - u0))^3 once the ellipse's normalised radius u passes u0 (C2), and the
+// whole cup fades out along x past the heel.
+constexpr double kCupStart = 0.5;        // u0
+constexpr double kCupFadeCentre = 0.30;  // xi where the cup is half gone
+constexpr double kCupFadeWidth = 0.05;
+// The arch bump: a Gaussian on the medial side of the waist (xi, eta = y / L, and its widths).
+constexpr double kArchXi = 0.40, kArchEta = 0.07;
+constexpr double kArchXiWidth = 0.09, kArchEtaWidth = 0.06;
+
 struct ShapeDef {
   const char* name;
   const char* description;
   double base_mm, heel_lift_mm, toe_spring_mm, crown_mm, ripple_mm;
+  double shell_mm = 0, cup_mm = 0, arch_mm = 0, tread_depth_mm = 0;
 };
-constexpr std::array<ShapeDef, 4> kShapes{{
+constexpr std::array<ShapeDef, 6> kShapes{{
     {"paper", "the classic sole scaled so its true rim at 5 mm inset is 581.9 mm long (the seed "
               "paper's path); length_mm must stay 0",
      7, 12, 10, 2, 0},
@@ -71,6 +84,12 @@ constexpr std::array<ShapeDef, 4> kShapes{{
     {"wavy", "classic outline, 22 mm toe spring, 14 mm heel lift and 1 mm ripples along x (7 "
              "waves): tilting normals for frame tests",
      7.5, 14, 22, 2, 1},
+    {"insole", "classic outline as a 4 mm shell: a heel cup whose wall rises 20 mm at the outline, "
+               "a 10 mm arch bump on the medial side, 6 mm toe spring; the rim crosses steep walls",
+     4, 0, 6, 0, 0, 4, 20, 10, 0},
+    {"tread", "classic outline, 10 mm outsole with lugs across it every 20 mm, 4 mm from groove to "
+              "lug, walls at 68 deg at their steepest; 8 mm toe spring",
+     10, 0, 8, 0, 0, 0, 0, 0, 4},
 }};
 
 const ShapeDef* find_shape(const std::string& name) {
@@ -151,7 +170,35 @@ SampleShape shape_at_length(const ShapeDef& def, double length) {
   shape.toe_spring_mm = def.toe_spring_mm;
   shape.crown_mm = def.crown_mm;
   shape.ripple_mm = def.ripple_mm;
+  shape.shell_mm = def.shell_mm;
+  shape.cup_mm = def.cup_mm;
+  shape.arch_mm = def.arch_mm;
+  shape.tread_depth_mm = def.tread_depth_mm;
+  if (shape.tread_depth_mm > 0) {
+    // Steepest slope (depth / 2) k (2 pi / period) / tanh(k) = tan(wall): k / tanh(k) rises
+    // from 1 monotonically, so bisection finds k.
+    const double target = std::tan(shape.tread_wall_deg * std::numbers::pi / 180) *
+                          shape.tread_period_mm / (std::numbers::pi * shape.tread_depth_mm);
+    if (!(target > 1)) throw std::logic_error("tread: the wall angle needs a sharper profile");
+    double lo = 1e-6, hi = target + 1;
+    for (int iteration = 0; iteration < 200; ++iteration) {
+      const double mid = (lo + hi) / 2;
+      (mid / std::tanh(mid) < target ? lo : hi) = mid;
+    }
+    shape.tread_k = (lo + hi) / 2;
+  }
   return shape;
+}
+
+/// The heel cup's ellipse: centre, semi-axes, and where u starts the rise.
+struct CupGeometry {
+  double xc, yc, ax, by;
+};
+CupGeometry cup_geometry(const SampleShape& shape) {
+  const double xc = shape.heel_radius();
+  const double xi = xc / shape.length;
+  const double half_width = 2 * std::sqrt(xi * (1 - xi)) * evaluate(shape.half_width, xi).v;
+  return {xc, shape.centre_line(xc), xc, half_width};
 }
 
 }  // namespace
@@ -263,8 +310,27 @@ double SampleShape::top(double x, double y) const {
                         softplus((1 - kToeSpringStart) / kToeSpringWidth);
   const double crown = crown_mm * std::exp(-(eta / kCrownWidth) * (eta / kCrownWidth));
   const double ripple = ripple_mm * std::sin(kTwoPi * ripple_waves * xi);
-  return base_mm + heel + toe_spring_mm * spring * spring + crown + ripple;
+  double h = base_mm + heel + toe_spring_mm * spring * spring + crown + ripple;
+  if (cup_mm > 0) {
+    const CupGeometry g = cup_geometry(*this);
+    const double dx = std::min(0.0, x - g.xc) / g.ax, dy = (y - g.yc) / g.by;
+    const double u = std::sqrt(dx * dx + dy * dy);
+    const double rise = std::max(0.0, (u - kCupStart) / (1 - kCupStart));
+    const double fade = 0.5 * (1 - std::tanh((xi - kCupFadeCentre) / kCupFadeWidth));
+    h += cup_mm * fade * rise * rise * rise;
+  }
+  if (arch_mm > 0) {
+    const double a = (xi - kArchXi) / kArchXiWidth, b = (eta - kArchEta) / kArchEtaWidth;
+    h += arch_mm * std::exp(-a * a - b * b);
+  }
+  if (tread_depth_mm > 0) {
+    const double phase = kTwoPi * x / tread_period_mm;
+    h += 0.5 * tread_depth_mm * std::tanh(tread_k * std::sin(phase)) / std::tanh(tread_k);
+  }
+  return h;
 }
+
+double SampleShape::bottom(double x, double y) const { return shell_mm > 0 ? top(x, y) - shell_mm : 0.0; }
 
 Eigen::Vector2d SampleShape::top_gradient(double x, double y) const {
   const double xi = x / length, eta = y / length;
@@ -277,7 +343,33 @@ Eigen::Vector2d SampleShape::top_gradient(double x, double y) const {
   const double d_ripple = ripple_mm * kTwoPi * ripple_waves * std::cos(kTwoPi * ripple_waves * xi);
   const double d_crown = crown_mm * std::exp(-(eta / kCrownWidth) * (eta / kCrownWidth)) *
                          (-2 * eta / (kCrownWidth * kCrownWidth));
-  return Eigen::Vector2d(d_heel + d_spring + d_ripple, d_crown) / length;
+  Eigen::Vector2d g = Eigen::Vector2d(d_heel + d_spring + d_ripple, d_crown) / length;
+  if (cup_mm > 0) {
+    const CupGeometry c = cup_geometry(*this);
+    const double dx = std::min(0.0, x - c.xc) / c.ax, dy = (y - c.yc) / c.by;
+    const double radius = std::sqrt(dx * dx + dy * dy);  // the ellipse's normalised radius
+    const double tf = std::tanh((xi - kCupFadeCentre) / kCupFadeWidth);
+    const double fade = 0.5 * (1 - tf);
+    const double d_fade = -0.5 * (1 - tf * tf) / (kCupFadeWidth * length);
+    if (radius > kCupStart) {
+      const double rise = (radius - kCupStart) / (1 - kCupStart);
+      const double d_rise = 3 * rise * rise / (1 - kCupStart);  // d(rise^3) / d radius
+      const Eigen::Vector2d d_radius(dx / (c.ax * radius), dy / (c.by * radius));
+      g += cup_mm * (fade * d_rise * d_radius + Eigen::Vector2d(d_fade * rise * rise * rise, 0));
+    }
+  }
+  if (arch_mm > 0) {
+    const double a = (xi - kArchXi) / kArchXiWidth, b = (eta - kArchEta) / kArchEtaWidth;
+    const double bump = arch_mm * std::exp(-a * a - b * b);
+    g += bump * Eigen::Vector2d(-2 * a / (kArchXiWidth * length), -2 * b / (kArchEtaWidth * length));
+  }
+  if (tread_depth_mm > 0) {
+    const double phase = kTwoPi * x / tread_period_mm;
+    const double lug = std::tanh(tread_k * std::sin(phase));
+    g.x() += 0.5 * tread_depth_mm * (1 - lug * lug) * tread_k * std::cos(phase) *
+             (kTwoPi / tread_period_mm) / std::tanh(tread_k);
+  }
+  return g;
 }
 
 Eigen::Vector3d SampleShape::top_normal(double x, double y) const {

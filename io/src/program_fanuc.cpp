@@ -4,11 +4,14 @@
 //
 // P[1] is the first row's joints, joint-represented, in the controller's J3 convention
 // (fanuc_controller_joints, unverified); P[n + 2] is trajectory row n, Cartesian in user frame
-// UF 1 (the sole frame) with tool UT 1, W,P,R the fixed-axis angles of R = Rz(R) Ry(P) Rx(W)
+// UF 1 (the sole frame) with tool UT n (export.fanuc_utool), W,P,R the fixed-axis angles of R = Rz(R) Ry(P) Rx(W)
 // (kinematics::to_zyx: R = A, P = B, W = C) and CONFIG from the IK branch. Motion: J P[1], then
 // one L per row at that row's chord / time step (whole mm/sec, what the TP speed field holds),
 // FINE at the first and last rows, CNT elsewhere; the gun output switches with TB (time before
-// the end of the move). Remarks are at most 32 characters (the TP comment field).
+// the end of the move). Remarks are at most 32 characters (the TP comment field). A TP program
+// cannot declare a tool frame of its own, so it writes the planned tool's numbers into position
+// register PR[m] (export.fanuc_tool_register) element by element and sets UTOOL[n]=PR[m]: the
+// header says which numbered tool and register it overwrites.
 #include "program_writers.hpp"
 
 #include "solepath/kinematics/rotation.hpp"
@@ -27,7 +30,6 @@ namespace {
 constexpr const char* kEol = "\r\n";
 constexpr std::size_t kRemarkChars = 32;
 constexpr int kUserFrame = 1;
-constexpr int kUserTool = 1;
 // The joint move to the start: the arm may be anywhere before it, so slowly.
 constexpr int kStartPercent = 10;
 // TB takes seconds to two decimals on the pendant.
@@ -141,15 +143,24 @@ ProgramSet write_fanuc(const ProgramPlan& plan, const kinematics::Robot& robot,
                  [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
   const std::string output = "DO[" + std::to_string(options.glue_output) + "]";
 
+  const int user_tool = options.fanuc_utool;
+  const std::string utool = "UTOOL[" + std::to_string(user_tool) + "]";
+  const std::string register_name = "PR[" + std::to_string(options.fanuc_tool_register);
   std::vector<std::string> notes = {
-      "poses: UF " + std::to_string(kUserFrame) + " = the sole (part) frame, UT " +
-          std::to_string(kUserTool) + " = the tool (mm, deg); set them before running:"};
+      "poses: UF " + std::to_string(kUserFrame) + " = the sole (part) frame (mm, deg); set it before running:"};
   for (const auto& remark : frame_remarks("UF" + std::to_string(kUserFrame), cell.T_base_part)) {
     notes.push_back(remark);
   }
-  for (const auto& remark : frame_remarks("UT" + std::to_string(kUserTool), cell.T_flange_tcp)) {
+  notes.push_back("tool: " + tool_label(options) + ", set by this program: it OVERWRITES " + utool +
+                  " (export.fanuc_utool) through " + register_name +
+                  "] (export.fanuc_tool_register) with the TCP in the flange frame:");
+  for (const auto& remark : frame_remarks("UT" + std::to_string(user_tool), cell.T_flange_tcp)) {
     notes.push_back(remark);
   }
+  const std::vector<double>& com = options.tool_com_mm;
+  notes.push_back("payload: " + fixed(options.tool_mass_kg, 3) + " kg at " + fixed(com.at(0), 1) + " " +
+                  fixed(com.at(1), 1) + " " + fixed(com.at(2), 1) +
+                  " mm (flange frame); TP cannot set a payload schedule's values: enter them and select it");
   notes.insert(notes.end(), {
       "P[1] = start joints, P[n+2] = trajectory row n, CONFIG from the IK branch",
       "speed = chord / time step in whole mm/sec, CNT = 100 x blend / half the shorter move",
@@ -157,19 +168,38 @@ ProgramSet write_fanuc(const ProgramPlan& plan, const kinematics::Robot& robot,
   if (robot.vendor == "fanuc") {
     notes.push_back("J3 of P[1] in the controller's convention (J3 + J2): unverified");
   }
+  const std::string flow_output = "AO[" + std::to_string(options.flow_output.index) + "]";
+  const std::string flow = flow_note(plan, options, flow_output);
+  if (!flow.empty()) notes.push_back(flow + ", set before each move whose value changes");
   std::vector<std::string> header = header_lines(plan, robot, cell, context, "Fanuc LS", notes, {}, false);
 
   std::vector<std::string> mn;
   for (const std::string& line : header) {
     for (const std::string& r : remarks(line)) mn.push_back("  !" + r + " ;");
   }
+  // The register is made a Cartesian position (LPOS) before its elements X, Y, Z, W, P, R are set.
+  const Eigen::Vector3d tcp = cell.T_flange_tcp.translation();
+  const Eigen::Vector3d tcp_abc = kinematics::to_zyx(cell.T_flange_tcp.linear());
+  mn.push_back("  " + register_name + "]=LPOS ;");
+  const std::string elements[6] = {fixed(tcp.x(), kMmDecimals), fixed(tcp.y(), kMmDecimals),
+                                   fixed(tcp.z(), kMmDecimals), degrees(tcp_abc[2], kDegDecimals),
+                                   degrees(tcp_abc[1], kDegDecimals), degrees(tcp_abc[0], kDegDecimals)};
+  for (int k = 0; k < 6; ++k) {
+    mn.push_back("  " + register_name + "," + std::to_string(k + 1) + "]=" + elements[k] + " ;");
+  }
+  mn.push_back("  " + utool + "=" + register_name + "] ;");
   mn.push_back("  UFRAME_NUM=" + std::to_string(kUserFrame) + " ;");
-  mn.push_back("  UTOOL_NUM=" + std::to_string(kUserTool) + " ;");
+  mn.push_back("  UTOOL_NUM=" + std::to_string(user_tool) + " ;");
   mn.push_back("  " + output + "=OFF ;");
   mn.push_back("J P[1] " + std::to_string(kStartPercent) + "% FINE    ;");
   const auto& rows = plan.rows;
+  std::string flow_written;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const ProgramRow& row = rows[i];
+    if (!flow.empty() && flow_text(row, "fanuc") != flow_written) {
+      flow_written = flow_text(row, "fanuc");
+      mn.push_back("  " + flow_output + "=" + flow_written + " ;");
+    }
     const long speed = std::max(1L, std::lround(row.speed_mm_s));
     std::string termination = "FINE";
     if (!row.stop) {
@@ -187,6 +217,7 @@ ProgramSet write_fanuc(const ProgramPlan& plan, const kinematics::Robot& robot,
     mn.push_back(line + "    ;");
   }
   mn.push_back("  " + output + "=OFF ;");  // in case the run was stepped past the TB
+  if (!flow.empty()) mn.push_back("  " + flow_output + "=0 ;");
 
   std::vector<std::string> lines;
   lines.push_back("/PROG  " + prog_name);
@@ -213,7 +244,7 @@ ProgramSet write_fanuc(const ProgramPlan& plan, const kinematics::Robot& robot,
   }
   lines.push_back("/POS");
   const std::string frames = "\tUF : " + std::to_string(kUserFrame) + ", UT : " +
-                             std::to_string(kUserTool) + ",";
+                             std::to_string(user_tool) + ",";
   const kinematics::Joints q0 = fanuc_controller_joints(robot, rows.front().q);
   lines.push_back("P[1]{");
   lines.push_back("   GP1:");

@@ -23,10 +23,13 @@ namespace {
 // KUKA's own tools write CRLF; the controller is a Windows host.
 constexpr const char* kEol = "\r\n";
 
-// BASE_DATA and TOOL_DATA entries the program selects (values in the header comments: enter them
-// into the controller's calibration, the program does not overwrite them).
+// The BASE_DATA entry the program selects (its value in the header comments: enter it into the
+// controller's calibration, the program does not overwrite it). The tool is the program's own:
+// a FRAME and a LOAD declared in the .dat and assigned to $TOOL and $LOAD, so no numbered
+// TOOL_DATA[n] / LOAD_DATA[n] of the controller is read or overwritten.
 constexpr int kBaseIndex = 1;
-constexpr int kToolIndex = 1;
+constexpr const char* kToolFrame = "TGUN";
+constexpr const char* kToolLoad = "LGUN";
 
 // The joint move to the start goes at this percentage of every axis' top speed: the arm may be
 // anywhere before it, so slowly.
@@ -44,6 +47,15 @@ std::string frame_aggregate(const Eigen::Isometry3d& T) {
   return "{X " + fixed(p.x(), kMmDecimals) + ",Y " + fixed(p.y(), kMmDecimals) + ",Z " +
          fixed(p.z(), kMmDecimals) + ",A " + degrees(abc[0], kDegDecimals) + ",B " +
          degrees(abc[1], kDegDecimals) + ",C " + degrees(abc[2], kDegDecimals) + "}";
+}
+
+/// The tool's LOAD aggregate: mass (kg), centre of mass as a FRAME in the flange frame (mm),
+/// inertia about it (kg m^2; not known for a glue gun, 0 as KUKA's own default).
+std::string load_aggregate(const ExportOptions& options) {
+  const std::vector<double>& c = options.tool_com_mm;
+  return "{M " + fixed(options.tool_mass_kg, 3) + ",CM {X " + fixed(c.at(0), kMmDecimals) + ",Y " +
+         fixed(c.at(1), kMmDecimals) + ",Z " + fixed(c.at(2), kMmDecimals) +
+         ",A 0.0,B 0.0,C 0.0},J {X 0.0,Y 0.0,Z 0.0}}";
 }
 
 const char* kNoExternalAxes = ",E1 0.0,E2 0.0,E3 0.0,E4 0.0,E5 0.0,E6 0.0}";
@@ -71,20 +83,29 @@ ProgramSet write_krl(const ProgramPlan& plan, const kinematics::Robot& robot,
   const std::string& name = plan.name;
   const std::string out = "$OUT[" + std::to_string(options.glue_output) + "]";
   const std::string base = "BASE_DATA[" + std::to_string(kBaseIndex) + "]";
-  const std::string tool = "TOOL_DATA[" + std::to_string(kToolIndex) + "]";
+  const std::string tool = kToolFrame;
 
   const std::vector<std::string> notes = {
       "poses: E6POS in " + base + " = the sole (part) frame, mm and deg (A,B,C: Z-Y'-X'')",
       "enter before running: " + base + "=" + frame_aggregate(cell.T_base_part),
-      "enter before running: " + tool + "=" + frame_aggregate(cell.T_flange_tcp),
+      "tool: " + tool_label(options) + ", set by this program from its .dat: $TOOL=" + tool +
+          "=" + frame_aggregate(cell.T_flange_tcp) + " (TCP in the flange frame), $LOAD=" +
+          kToolLoad + " (mass " + fixed(options.tool_mass_kg, 3) +
+          " kg, centre of mass in the flange frame); no TOOL_DATA[n] or LOAD_DATA[n] is changed",
       "XPn is trajectory.csv row n; S and T are solepath's IK branch",
       "speed $VEL.CP (m/s) = chord / time step of each row; $APO.CDIS = " +
           fixed(options.blend_mm, kMmDecimals) + " mm",
       "gun " + out + ": on " + fixed(plan.gun_on.before_end_s * 1000, 0) + " ms before XP" +
           std::to_string(plan.gun_on.move) + ", off " + fixed(plan.gun_off.before_end_s * 1000, 0) +
           " ms before XP" + std::to_string(plan.gun_off.move) + " (TRIGGER WHEN DISTANCE)"};
+  std::vector<std::string> krl_notes = notes;
+  const std::string flow_output = "$ANOUT[" + std::to_string(options.flow_output.index) + "]";
+  const std::string flow = flow_note(plan, options, flow_output + " on each move");
+  if (!flow.empty()) {
+    krl_notes.push_back(flow + ", set by TRIGGER WHEN DISTANCE=0 at the move's start");
+  }
   const std::vector<std::string> header =
-      header_lines(plan, robot, cell, context, "KUKA KRL (KRC4)", notes);
+      header_lines(plan, robot, cell, context, "KUKA KRL (KRC4)", krl_notes);
 
   // ---- NAME.dat: every target, declared once.
   std::vector<std::string> dat;
@@ -97,6 +118,8 @@ ProgramSet write_krl(const ProgramPlan& plan, const kinematics::Robot& robot,
     start += std::to_string(j + 1) + " " + degrees(q0[static_cast<std::size_t>(j)], kDegDecimals);
   }
   dat.push_back(start + kNoExternalAxes);
+  dat.push_back("DECL FRAME " + tool + "=" + frame_aggregate(cell.T_flange_tcp));
+  dat.push_back(std::string("DECL LOAD ") + kToolLoad + "=" + load_aggregate(options));
   for (std::size_t i = 0; i < plan.rows.size(); ++i) {
     const ProgramRow& row = plan.rows[i];
     const Eigen::Vector3d p = row.T_part_tcp.translation();
@@ -117,6 +140,7 @@ ProgramSet write_krl(const ProgramPlan& plan, const kinematics::Robot& robot,
   for (const std::string& line : header) src.push_back("; " + line);
   src.push_back("BAS(#INITMOV,0)");
   src.push_back("$TOOL=" + tool);
+  src.push_back(std::string("$LOAD=") + kToolLoad);
   src.push_back("$BASE=" + base);
   src.push_back("$IPO_MODE=#BASE");
   src.push_back("$ADVANCE=3");  // lets the approximation look far enough ahead
@@ -124,13 +148,18 @@ ProgramSet write_krl(const ProgramPlan& plan, const kinematics::Robot& robot,
   src.push_back(out + "=FALSE");
   src.push_back("BAS(#VEL_PTP," + std::to_string(kStartPtpPercent) + ")");
   src.push_back("PTP XJSTART");
-  std::string speed_written;
+  std::string speed_written, flow_written;
   for (std::size_t i = 0; i < plan.rows.size(); ++i) {
     const ProgramRow& row = plan.rows[i];
     const std::string speed = fixed(row.speed_mm_s / 1000.0, 6);
     if (speed != speed_written) {
       src.push_back("$VEL.CP=" + speed);
       speed_written = speed;
+    }
+    if (!flow.empty() && flow_text(row, "krl") != flow_written) {
+      // Path-synchronous: an assignment of $ANOUT in the program would stop the advance run.
+      flow_written = flow_text(row, "krl");
+      src.push_back("TRIGGER WHEN DISTANCE=0 DELAY=0 DO " + flow_output + "=" + flow_written);
     }
     if (i == plan.gun_on.move) {
       src.push_back("TRIGGER WHEN DISTANCE=1 DELAY=" + fixed(-plan.gun_on.before_end_s * 1000, 0) +
@@ -143,6 +172,7 @@ ProgramSet write_krl(const ProgramPlan& plan, const kinematics::Robot& robot,
     src.push_back("LIN XP" + std::to_string(i) + (row.stop ? "" : " C_DIS"));
   }
   src.push_back(out + "=FALSE");  // in case the run was stepped past the trigger
+  if (!flow.empty()) src.push_back(flow_output + "=0.000");
   src.push_back("END");
 
   ProgramSet set;

@@ -121,6 +121,18 @@ ProgramPlan plan_program(const kinematics::Trajectory& trajectory, const kinemat
   add_rows(trajectory, cell, plan);
   auto& rows = plan.rows;
   set_speeds(rows, options.blend_mm);
+  plan.target_speed_mm_s = trajectory.target_speed_mm_s;
+  const FlowOutput& flow = options.flow_output;
+  if (flow.enabled()) {
+    if (!(std::isfinite(plan.target_speed_mm_s) && plan.target_speed_mm_s > 0)) {
+      throw std::runtime_error("export.flow_output needs the trajectory's target speed, which is " +
+                               message_number(plan.target_speed_mm_s) + " mm/s");
+    }
+    // Linear in the move's own speed, so the bead's cross-section stays what it is at the target.
+    for (ProgramRow& row : rows) {
+      row.flow = std::max(flow.min, flow.at_target * row.speed_mm_s / plan.target_speed_mm_s);
+    }
+  }
 
   // Gun on: lead before the first process point; off: lead before the last.
   const double t_on = rows[plan.first_process].t - options.gun_on_lead_ms / 1000.0;
@@ -134,6 +146,23 @@ ProgramPlan plan_program(const kinematics::Trajectory& trajectory, const kinemat
                              "switches on: the process segment is too short for these lead times");
   }
   return plan;
+}
+
+std::string flow_text(const ProgramRow& row, std::string_view format) {
+  return fixed(std::min(row.flow, flow_range(format).max_value), kFlowDecimals);
+}
+
+std::string flow_note(const ProgramPlan& plan, const ExportOptions& options, const std::string& how) {
+  const FlowOutput& flow = options.flow_output;
+  if (!flow.enabled()) return "";
+  return "flow: " + how + " = max(" + fixed(flow.min, kFlowDecimals) + ", " +
+         fixed(flow.at_target, kFlowDecimals) + " x speed / " +
+         fixed(plan.target_speed_mm_s, kMmDecimals) + " mm/s) (export.flow_output)";
+}
+
+std::string tool_label(const ExportOptions& options) {
+  return options.tool_name.empty() ? std::string("unnamed tool")
+                                   : ascii_text(options.tool_name) + " (tool.preset)";
 }
 
 std::vector<std::string> header_lines(const ProgramPlan& plan, const kinematics::Robot& robot,

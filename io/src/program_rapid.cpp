@@ -13,6 +13,7 @@
 
 #include "solepath/kinematics/rotation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -64,6 +65,23 @@ AbbConfiguration abb_configuration(const kinematics::Robot& robot, const kinemat
   return c;
 }
 
+namespace {
+
+// RAPID refuses a tool whose load has no mass; a gun given as massless gets this token mass.
+constexpr double kMinLoadKg = 0.001;
+
+double load_mass_kg(const ExportOptions& options) { return std::max(options.tool_mass_kg, kMinLoadKg); }
+
+/// loaddata [mass, cog, axes of moment, ix, iy, iz]: mass kg, centre of gravity mm in tool0;
+/// the gun's inertia is not known, 0 (RAPID's own default for a small load).
+std::string load_aggregate(const ExportOptions& options) {
+  const std::vector<double>& c = options.tool_com_mm;
+  return "[" + fixed(load_mass_kg(options), 3) + ",[" + fixed(c.at(0), kMmDecimals) + "," +
+         fixed(c.at(1), kMmDecimals) + "," + fixed(c.at(2), kMmDecimals) + "],[1,0,0,0],0,0,0]";
+}
+
+}  // namespace
+
 ProgramSet write_rapid(const ProgramPlan& plan, const kinematics::Robot& robot,
                        const kinematics::Cell& cell, const ExportOptions& options,
                        const ProgramContext& context) {
@@ -76,15 +94,24 @@ ProgramSet write_rapid(const ProgramPlan& plan, const kinematics::Robot& robot,
       "poses: robtargets in wobjdata wSole (the sole frame; uframe = the work object above,",
       "relative to world, assumed to be the robot base), tool tGun; mm, quaternion w,x,y,z",
       "pN is trajectory.csv row N; confdata is solepath's IK branch, checked (ConfL\\On)",
-      "tGun's load [1 kg at z 1 mm] is a placeholder: set the gun's mass and centre of gravity",
+      "tool: " + tool_label(options) + ", set by this module: PERS tooldata tGun (TCP in the",
+      "flange frame tool0, load " + fixed(load_mass_kg(options), 3) +
+          " kg with its centre of gravity in tool0, no inertia); no other tool is changed",
       "speeds: one speeddata per row = chord / time step (mm/s); zBlend = " + blend + " mm",
       "gun: EIO signal " + signal_name + " (export.glue_output = " +
           std::to_string(options.glue_output) + "; rename in AliasIO for your cell), on " +
           fixed(plan.gun_on.before_end_mm, kMmDecimals) + " mm before p" +
           std::to_string(plan.gun_on.move) + ", off " + fixed(plan.gun_off.before_end_mm, kMmDecimals) +
           " mm before p" + std::to_string(plan.gun_off.move) + " (TriggIO)"};
+  std::vector<std::string> rapid_notes = notes;
+  const std::string flow_signal = "ao" + std::to_string(options.flow_output.index);
+  const std::string flow = flow_note(plan, options, "EIO signal " + flow_signal + " (aoFlow)");
+  if (!flow.empty()) {
+    rapid_notes.push_back(flow + ", SetAO before each move whose value changes (it runs as the");
+    rapid_notes.push_back("move before it enters its corner zone)");
+  }
   const std::vector<std::string> header =
-      header_lines(plan, robot, cell, context, "ABB RAPID (IRC5)", notes);
+      header_lines(plan, robot, cell, context, "ABB RAPID (IRC5)", rapid_notes);
 
   std::vector<std::string> lines;
   lines.push_back("MODULE " + name);
@@ -92,7 +119,7 @@ ProgramSet write_rapid(const ProgramPlan& plan, const kinematics::Robot& robot,
 
   // ---- declarations (all before the first instruction, which is inside PROC main).
   lines.push_back("  LOCAL PERS tooldata tGun := [TRUE," + pose_aggregate(cell.T_flange_tcp) +
-                  ",[1,[0,0,1],[1,0,0,0],0,0,0]];");
+                  "," + load_aggregate(options) + "];");
   lines.push_back("  LOCAL PERS wobjdata wSole := [FALSE,TRUE,\"\"," + pose_aggregate(cell.T_base_part) +
                   ",[[0,0,0],[1,0,0,0]]];");
   if (blending) {
@@ -121,6 +148,7 @@ ProgramSet write_rapid(const ProgramPlan& plan, const kinematics::Robot& robot,
     row_speed[i] = it->second;
   }
   lines.push_back("  LOCAL VAR signaldo doGlue;");
+  if (!flow.empty()) lines.push_back("  LOCAL VAR signalao aoFlow;");
   lines.push_back("  LOCAL VAR triggdata trGunOn;");
   lines.push_back("  LOCAL VAR triggdata trGunOff;");
   for (std::size_t i = 0; i < plan.rows.size(); ++i) {
@@ -140,15 +168,21 @@ ProgramSet write_rapid(const ProgramPlan& plan, const kinematics::Robot& robot,
   // ---- instructions.
   lines.push_back("  PROC main()");
   lines.push_back("    AliasIO \"" + signal_name + "\", doGlue;");
+  if (!flow.empty()) lines.push_back("    AliasIO \"" + flow_signal + "\", aoFlow;");
   lines.push_back("    ConfJ\\On;");
   lines.push_back("    ConfL\\On;");
   lines.push_back("    SetDO doGlue, 0;");
   lines.push_back("    MoveAbsJ jStart, " + std::string(kStartSpeed) + ", fine, tGun;");
+  std::string flow_written;
   for (std::size_t i = 0; i < plan.rows.size(); ++i) {
     const ProgramRow& row = plan.rows[i];
     const std::string zone = row.stop ? "fine" : "zBlend";
     const std::string target = std::string("p").append(std::to_string(i));
     const char* trigger = nullptr;
+    if (!flow.empty() && flow_text(row, "rapid") != flow_written) {
+      flow_written = flow_text(row, "rapid");
+      lines.push_back("    SetAO aoFlow, " + flow_written + ";");
+    }
     if (i == plan.gun_on.move) {
       lines.push_back("    TriggIO trGunOn, " + fixed(plan.gun_on.before_end_mm, kMmDecimals) +
                       "\\DOp:=doGlue, 1;");
@@ -167,6 +201,7 @@ ProgramSet write_rapid(const ProgramPlan& plan, const kinematics::Robot& robot,
     }
   }
   lines.push_back("    SetDO doGlue, 0;");  // in case the run was stepped past the trigger
+  if (!flow.empty()) lines.push_back("    SetAO aoFlow, 0;");
   lines.push_back("  ENDPROC");
   lines.push_back("ENDMODULE");
 

@@ -108,7 +108,8 @@ class PoseChecks {
              const geometry::RayCaster* sole, const Eigen::Isometry3d& T_mesh_part,
              const SafetyOptions& options, Problems& problems, SafetyReport& report)
       : robot_(robot), sole_(sole), T_mesh_base_(T_mesh_part * cell.T_base_part.inverse()),
-        options_(options), problems_(problems), report_(report) {
+        options_(options), problems_(problems), report_(report),
+        body_(options.body()) {
     margin_ = options.joint_margin_deg * kDegToRad;
     wrist_margin_ = options.wrist_margin_deg * kDegToRad;
   }
@@ -142,12 +143,14 @@ class PoseChecks {
                                      ", " + number(p.z()) +
                                      ") mm in the base frame is outside the workspace box");
     }
-    if (options_.body_radius_mm > 0) {
-      const double depth = body_cut(T_mesh_base_ * T_base_tcp);
+    for (std::size_t k = 0; k < body_.size(); ++k) {
+      const double depth = body_cut(T_mesh_base_ * T_base_tcp, body_[k]);
       if (depth >= 0) {
-        problems_.add("body", where + ": the tool body (radius " + number(options_.body_radius_mm) +
+        problems_.add("body", where + ": the tool body (cylinder " + std::to_string(k + 1) +
+                                  ", radius " + number(body_[k].radius_mm) +
                                   " mm) meets the sole mesh " + number(std::round(depth * 10) / 10) +
                                   " mm behind the TCP");
+        break;
       }
     }
   }
@@ -159,18 +162,15 @@ class PoseChecks {
   const SafetyOptions& options_;
   Problems& problems_;
   SafetyReport& report_;
+  std::vector<geometry::GunCylinder> body_;  // in the TCP frame
   double margin_ = 0, wrist_margin_ = 0;
 
-  /// How far behind the TCP the deepest hit of the body's cage lies (mm), or -1 when the body
-  /// is clear (geometry::body_cut). Its end next to the nozzle starts kContactToleranceMm behind
-  /// the nozzle's tip.
-  double body_cut(const Eigen::Isometry3d& T_mesh_tcp) {
-    const geometry::BodyCylinder body{options_.body_radius_mm,
-                                      options_.nozzle_length_mm + geometry::kContactToleranceMm,
-                                      options_.nozzle_length_mm + options_.body_length_mm};
-    // The tool's z points into the surface; the body lies behind the TCP, along -z.
-    return geometry::body_cut(*sole_, T_mesh_tcp.translation(), -T_mesh_tcp.linear().col(2),
-                              T_mesh_tcp.linear().col(0), body, false, &report_.body_rays);
+  /// How far behind the TCP the deepest hit of one cylinder's cage lies (mm), or -1 when it is
+  /// clear (geometry::body_cut). Each cylinder's end next to the nozzle starts
+  /// kContactToleranceMm further back, so a nozzle resting on the sole does not count.
+  double body_cut(const Eigen::Isometry3d& T_mesh_tcp, const geometry::GunCylinder& cylinder) {
+    return geometry::body_cut(*sole_, T_mesh_tcp, cylinder, geometry::kContactToleranceMm, false,
+                              &report_.body_rays);
   }
 };
 
@@ -196,8 +196,13 @@ void SafetyOptions::validate() const {
     throw std::invalid_argument("body_length_mm = " + number(body_length_mm) +
                                 ": must be positive when body_radius_mm is set");
   }
+  geometry::check_extra_cylinders(extra_cylinders);
   positive("line_step_mm", line_step_mm);
   positive("line_step_deg", line_step_deg);
+}
+
+std::vector<geometry::GunCylinder> SafetyOptions::body() const {
+  return geometry::gun_body(body_radius_mm, body_length_mm, nozzle_length_mm, extra_cylinders);
 }
 
 SafetyReport check_program_safety(const kinematics::Trajectory& trajectory,
@@ -206,7 +211,7 @@ SafetyReport check_program_safety(const kinematics::Trajectory& trajectory,
                                   const Eigen::Isometry3d& T_mesh_part,
                                   const SafetyOptions& options) {
   options.validate();
-  if (options.body_radius_mm > 0 && !sole) {
+  if (!options.body().empty() && !sole) {
     throw std::invalid_argument("body_radius_mm = " + number(options.body_radius_mm) +
                                 ": the tool body check needs the sole mesh");
   }

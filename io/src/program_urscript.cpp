@@ -70,7 +70,10 @@ ProgramSet write_urscript(const ProgramPlan& plan, const kinematics::Robot& robo
   }
   std::vector<std::string> notes;
   notes.push_back("poses: p[x, y, z, rx, ry, rz] of the TCP in the ROBOT BASE frame (URScript has");
-  notes.push_back("no work object); metres and rotation vector (rad); tool set by set_tcp");
+  notes.push_back("no work object); metres and rotation vector (rad)");
+  notes.push_back("tool: " + tool_label(options) + ", set by this script: set_tcp (TCP in the flange");
+  notes.push_back("frame) and set_payload (" + fixed(options.tool_mass_kg, 3) +
+                  " kg, centre of gravity in the flange frame, m)");
   notes.push_back("move n is trajectory.csv row n; movej first puts the arm on solepath's branch");
   notes.push_back("speeds: v = chord / time step of each row (m/s); blend r <= " +
                   fixed(options.blend_mm, kMmDecimals) + " mm");
@@ -79,6 +82,13 @@ ProgramSet write_urscript(const ProgramPlan& plan, const kinematics::Robot& robo
                   std::to_string(plan.gun_on.move) + ", off " +
                   fixed(plan.gun_off.before_end_s * 1000, 0) + " ms before move " +
                   std::to_string(plan.gun_off.move) + " (timed threads)");
+  const FlowOutput& flow = options.flow_output;
+  const std::string flow_line =
+      flow_note(plan, options, "set_standard_analog_out(" + std::to_string(flow.index) + ")");
+  if (!flow_line.empty()) {
+    notes.push_back(flow_line + ",");
+    notes.push_back("by thread flow from the measured TCP speed (get_actual_tcp_speed) every cycle");
+  }
   const std::vector<std::string> header =
       header_lines(plan, robot, cell, context, "Universal Robots URScript", notes, banner);
 
@@ -86,7 +96,31 @@ ProgramSet write_urscript(const ProgramPlan& plan, const kinematics::Robot& robo
   for (const std::string& line : header) lines.push_back("# " + line);
   lines.push_back("def " + name + "():");
   lines.push_back("  set_tcp(" + pose_literal(cell.T_flange_tcp) + ")");
+  const std::vector<double>& com = options.tool_com_mm;
+  lines.push_back("  set_payload(" + fixed(options.tool_mass_kg, 3) + ", [" +
+                  fixed(com.at(0) / 1000, kMetreDecimals) + ", " + fixed(com.at(1) / 1000, kMetreDecimals) +
+                  ", " + fixed(com.at(2) / 1000, kMetreDecimals) + "])");
   lines.push_back("  set_digital_out(" + std::to_string(output) + ", False)");
+  if (!flow_line.empty()) {
+    // The measured speed, so blends and the controller's own slowdowns are followed as well.
+    const std::string index = std::to_string(flow.index);
+    lines.push_back("  thread flow():");
+    lines.push_back("    while True:");
+    lines.push_back("      v = get_actual_tcp_speed()");
+    lines.push_back("      speed = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) * 1000");
+    lines.push_back("      f = " + fixed(flow.at_target, kFlowDecimals) + " * speed / " +
+                    fixed(plan.target_speed_mm_s, kMmDecimals));
+    lines.push_back("      if f < " + fixed(flow.min, kFlowDecimals) + ":");
+    lines.push_back("        f = " + fixed(flow.min, kFlowDecimals));
+    lines.push_back("      end");
+    lines.push_back("      if f > 1:");
+    lines.push_back("        f = 1");
+    lines.push_back("      end");
+    lines.push_back("      set_standard_analog_out(" + index + ", f)");
+    lines.push_back("      sync()");
+    lines.push_back("    end");
+    lines.push_back("  end");
+  }
   add_thread(lines, "gun_on", plan.gun_on.move == 0 ? 0 : plan.gun_on.after_start_s, output, true);
   add_thread(lines, "gun_off", plan.gun_off.move == 0 ? 0 : plan.gun_off.after_start_s, output, false);
 
@@ -98,6 +132,7 @@ ProgramSet write_urscript(const ProgramPlan& plan, const kinematics::Robot& robo
   }
   lines.push_back(start + "], " + kStartJointMotion + ")");
 
+  if (!flow_line.empty()) lines.push_back("  flow_thread = run flow()");
   const auto& rows = plan.rows;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const ProgramRow& row = rows[i];
@@ -116,6 +151,10 @@ ProgramSet write_urscript(const ProgramPlan& plan, const kinematics::Robot& robo
                     ", r=" + fixed(blend_m, kMetreDecimals) + ")");
   }
   lines.push_back("  set_digital_out(" + std::to_string(output) + ", False)");
+  if (!flow_line.empty()) {
+    lines.push_back("  kill flow_thread");
+    lines.push_back("  set_standard_analog_out(" + std::to_string(flow.index) + ", 0)");
+  }
   lines.push_back("end");
   lines.push_back(name + "()");
 

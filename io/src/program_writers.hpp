@@ -66,6 +66,8 @@ struct ProgramRow {
   kinematics::Joints q{};          ///< robot joints, rad
   double chord_mm = 0;             ///< straight distance from the previous row's TCP (0 for row 0)
   double speed_mm_s = 0;           ///< chord / dt, so the program keeps trajectory.csv's timing
+  /// export.flow_output's value on this move: max(min, at_target x speed / target); 0 without.
+  double flow = 0;
   bool stop = false;               ///< exact stop (first and last rows, or blend_mm = 0)
 };
 
@@ -84,7 +86,15 @@ struct ProgramPlan {
   std::vector<ProgramRow> rows;
   std::size_t first_process = 0, last_process = 0;
   GunSwitch gun_on, gun_off;
+  double target_speed_mm_s = 0;    ///< the process speed the flow output is scaled against
 };
+
+/// The flow output's value as every program prints it (three decimals).
+inline constexpr int kFlowDecimals = 3;
+/// A move's flow value as `format` prints it, clamped to what that controller takes.
+std::string flow_text(const ProgramRow& row, std::string_view format);
+/// The header line that says how the flow output follows the speed, or "" without one.
+std::string flow_note(const ProgramPlan& plan, const ExportOptions& options, const std::string& how);
 
 /// Prepares the rows. Throws std::runtime_error, with or without export.force, for a trajectory
 /// no program can express: empty, not finite, time not increasing, no process rows, lead times
@@ -105,12 +115,21 @@ std::vector<std::string> header_lines(const ProgramPlan& plan, const kinematics:
                                       const std::vector<std::string>& banner = {},
                                       bool frames_as_abc = true);
 
+/// How the headers name the tool: "straight_gun_150 (tool.preset)", or "unnamed tool".
+std::string tool_label(const ExportOptions& options);
+
 /// Digital output numbers each controller accepts (checked by ExportOptions::validate and again
 /// for the formats make_programs resolves from the robot's vendor).
 struct OutputRange {
   int lowest = 0, highest = 0;
 };
 OutputRange output_range(std::string_view format);
+/// Analog outputs and their largest value (export.flow_output) each controller takes.
+struct FlowRange {
+  int lowest = 0, highest = 0;
+  double max_value = 0;
+};
+FlowRange flow_range(std::string_view format);
 
 // ---- arm configuration from the IK branch (program_arm_geometry.cpp; FORMATS.md
 // "Configuration data") ----------------------------------------------------------------------

@@ -68,6 +68,35 @@ bool is_known_format(std::string_view format) {
 
 // ---- options ----------------------------------------------------------------------------------
 
+namespace {
+
+/// The flow output against what `format`'s controller takes; `whose` says where the format came
+/// from in the message (" (the format of robot X)" or "").
+void check_flow_output(const FlowOutput& flow, const std::string& format, const std::string& whose) {
+  if (!flow.enabled()) return;
+  const detail::FlowRange range = detail::flow_range(format);
+  if (flow.index < range.lowest || flow.index > range.highest) {
+    throw std::invalid_argument("flow_output.index = " + std::to_string(flow.index) + ": " + format +
+                                whose + " accepts analog outputs " + std::to_string(range.lowest) +
+                                " to " + std::to_string(range.highest));
+  }
+  if (flow.at_target > range.max_value) {
+    throw std::invalid_argument("flow_output.at_target = " + detail::message_number(flow.at_target) +
+                                ": " + format + whose + " takes analog values up to " +
+                                detail::message_number(range.max_value));
+  }
+}
+
+}  // namespace
+
+void FlowOutput::validate() const {
+  options::check_fields(*this);
+  if (enabled() && !(min <= at_target)) {
+    throw std::invalid_argument("min = " + detail::message_number(min) + ": must not exceed at_target = " +
+                                detail::message_number(at_target));
+  }
+}
+
 void ExportOptions::validate() const {
   options::check_fields(*this);
   for (std::size_t i = 0; i < formats.size(); ++i) {
@@ -90,6 +119,7 @@ void ExportOptions::validate() const {
                                   std::to_string(range.highest));
     }
   }
+  for (const std::string& format : formats) check_flow_output(flow_output, format, "");
   if (!name.empty()) {
     try {
       program_identifier(name);
@@ -202,6 +232,17 @@ OutputRange output_range(std::string_view format) {
   return {0, 32767};
 }
 
+FlowRange flow_range(std::string_view format) {
+  // KUKA KSS 8: $ANOUT[1..32], a fraction of full scale in [-1, 1]; URScript
+  // set_standard_analog_out(n, f): n in [0:1], f in [0, 1] of the range; Fanuc AO[n] from 1, in
+  // the I/O's own units; RAPID names the signal ao<n>, in its logical units.
+  constexpr double kAny = std::numeric_limits<double>::max();
+  if (format == "krl") return {1, 32, 1.0};
+  if (format == "urscript") return {0, 1, 1.0};
+  if (format == "fanuc") return {1, 32767, kAny};
+  return {0, 32767, kAny};
+}
+
 }  // namespace detail
 
 // ---- dispatch ----------------------------------------------------------------------------------
@@ -225,6 +266,7 @@ std::vector<ProgramSet> make_programs(const kinematics::Trajectory& trajectory,
                                   ") accepts outputs " + std::to_string(range.lowest) + " to " +
                                   std::to_string(range.highest));
     }
+    check_flow_output(options.flow_output, format, " (the format of robot " + robot.name + ")");
   }
   // export.name wins over the name the caller derived from the mesh file.
   const std::string identifier = program_identifier(options.name.empty() ? name : options.name);

@@ -18,8 +18,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "solepath/io/error.hpp"
-#include "solepath/io/message_text.hpp"
+#include "yaml_fields.hpp"
 
 namespace solepath::io {
 
@@ -32,65 +31,9 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-class RobotParser {
+class RobotParser : public detail::YamlFields {
  public:
-  explicit RobotParser(std::string origin) : origin_(std::move(origin)) {}
-
-  // One line whatever the file holds: YAML's messages and the keys quoted may carry its bytes.
-  [[noreturn]] void fail(const std::string& message) const {
-    throw std::invalid_argument(one_line("robot file " + origin_ + ": " + message));
-  }
-
-  static std::string at_line(const YAML::Node& node) {
-    const YAML::Mark mark = node.Mark();
-    return mark.line >= 0 ? " (line " + std::to_string(mark.line + 1) + ")" : "";
-  }
-
-  // Every key of `map` must be in `known`, and none may repeat (yaml-cpp keeps duplicates).
-  void check_keys(const YAML::Node& map, const std::vector<std::string>& known,
-                  const std::string& prefix) const {
-    std::set<std::string> seen;
-    for (const auto& entry : map) {
-      const std::string key = entry.first.Scalar();
-      if (std::find(known.begin(), known.end(), key) == known.end()) {
-        std::string list;
-        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-        fail("unknown key '" + prefix + key + "'" + at_line(entry.first) + " (known: " + list +
-             ")");
-      }
-      if (!seen.insert(key).second)
-        fail("key '" + prefix + key + "' appears twice" + at_line(entry.first));
-    }
-  }
-
-  YAML::Node required(const YAML::Node& map, const std::string& key,
-                      const std::string& prefix) const {
-    YAML::Node node = map[key];
-    if (!node.IsDefined()) fail("missing key '" + prefix + key + "'");
-    return node;
-  }
-
-  double number(const YAML::Node& node, const std::string& key) const {
-    double value = 0;
-    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value)) {
-      fail("key '" + key + "' must be a number" + at_line(node));
-    }
-    return value;
-  }
-
-  std::string text(const YAML::Node& node, const std::string& key) const {
-    if (node.IsNull()) return "";
-    if (!node.IsScalar()) fail("key '" + key + "' must be a string" + at_line(node));
-    return node.Scalar();
-  }
-
-  bool boolean(const YAML::Node& node, const std::string& key) const {
-    bool value = false;
-    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
-      fail("key '" + key + "' must be true or false" + at_line(node));
-    }
-    return value;
-  }
+  explicit RobotParser(std::string origin) : YamlFields("robot file", std::move(origin)) {}
 
   std::array<double, 6> six_numbers(const YAML::Node& node, const std::string& key,
                                     double scale) const {
@@ -106,17 +49,6 @@ class RobotParser {
       }
       values[i] = v * scale;
     }
-    return values;
-  }
-
-  std::vector<double> numbers(const YAML::Node& node, const std::string& key,
-                              std::size_t count) const {
-    if (!node.IsSequence() || node.size() != count) {
-      fail("key '" + key + "' must be a list of " + std::to_string(count) + " numbers" +
-           at_line(node));
-    }
-    std::vector<double> values(count);
-    for (std::size_t i = 0; i < count; ++i) values[i] = number(node[i], key);
     return values;
   }
 
@@ -176,13 +108,7 @@ class RobotParser {
   }
 
   kinematics::Robot parse(const std::string& yaml_text) const {
-    YAML::Node root;
-    try {
-      root = YAML::Load(yaml_text);
-    } catch (const YAML::Exception& e) {
-      fail("not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
-    }
-    if (!root.IsMap()) fail("must be a YAML mapping of robot keys");
+    const YAML::Node root = load_map(yaml_text, "robot");
 
     const std::vector<std::string> keys = {
         "name",      "vendor",          "verified",        "notes",
@@ -253,20 +179,7 @@ class RobotParser {
     return robot;
   }
 
- private:
-  std::string origin_;
 };
-
-bool names_a_file(const std::string& name) {
-  auto ends_with = [&](const std::string& suffix) {
-    if (name.size() < suffix.size()) return false;
-    std::string tail = name.substr(name.size() - suffix.size());
-    std::transform(tail.begin(), tail.end(), tail.begin(),
-                   [](unsigned char c) { return std::tolower(c); });
-    return tail == suffix;
-  };
-  return name.find('/') != std::string::npos || ends_with(".yaml") || ends_with(".yml");
-}
 
 }  // namespace
 
@@ -281,31 +194,10 @@ std::vector<std::string> robot_preset_names() {
 }
 
 kinematics::Robot load_robot(const std::string& name_or_path) {
-  if (!names_a_file(name_or_path)) {
-    const auto& presets = detail::robot_preset_texts();
-    const auto it = presets.find(name_or_path);
-    if (it == presets.end()) {
-      std::string known;
-      for (const std::string& name : robot_preset_names())
-        known += (known.empty() ? "" : ", ") + name;
-      throw FileError("unknown robot preset '" + name_or_path + "' (known: " + known +
-                      "; a robot file needs a '/' or a .yaml suffix)");
-    }
-    return parse_robot(it->second, it->first + ".yaml (built-in preset)");
-  }
-
-  const std::filesystem::path path(name_or_path);
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw FileError("robot file not found: " + name_or_path);
-  if (std::filesystem::is_directory(path, ec)) {
-    throw FileError("robot file " + name_or_path + " is a directory, not a file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in.is_open()) throw FileError("cannot read robot file " + name_or_path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw FileError("cannot read robot file " + name_or_path);
-  return parse_robot(text.str(), name_or_path);
+  std::string origin;
+  const std::string text =
+      detail::description_text(name_or_path, detail::robot_preset_texts(), "robot", origin);
+  return parse_robot(text, origin);
 }
 
 }  // namespace solepath::io

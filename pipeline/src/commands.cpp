@@ -4,6 +4,7 @@
 #include "solepath/geometry/sample_sole.hpp"
 #include "solepath/io/error.hpp"
 #include "solepath/io/robot_file.hpp"
+#include "solepath/io/tool_file.hpp"
 #include "solepath/io/writers.hpp"
 #include "solepath/kinematics/robot.hpp"
 #include "solepath/pipeline/commands.hpp"
@@ -14,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 namespace solepath::pipeline {
@@ -41,6 +43,44 @@ std::vector<std::string> split_csv_line(const std::string& line) {
     cells.push_back(cell);
   }
   return cells;
+}
+
+/// The whole of `text` as a finite number, or nothing.
+std::optional<double> finite_number(const std::string& text) {
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+/// `ik --tool`: six numbers as they are, or a tool preset's or file's TCP; none = the flange.
+std::vector<double> ik_tool(const std::vector<std::string>& words) {
+  if (words.empty()) return {0, 0, 0, 0, 0, 0};
+  if (words.size() == 1) {
+    try {
+      const io::Tool tool = io::load_tool(words.front());
+      return {tool.tcp.begin(), tool.tcp.end()};
+    } catch (const io::FileError& e) {
+      if (io::names_a_tool_file(words.front())) throw;
+      throw ConfigError(std::string("--tool: ") + e.what());  // an unknown name: usage
+    }
+  }
+  if (words.size() != 6) {
+    throw ConfigError("--tool: expected six numbers x y z A B C or one tool name, not " +
+                      std::to_string(words.size()) + " values");
+  }
+  std::vector<double> tcp;
+  for (const std::string& word : words) {
+    const std::optional<double> value = finite_number(word);
+    if (!value) throw ConfigError("--tool: '" + word + "' is not a finite number");
+    tcp.push_back(*value);
+  }
+  return tcp;
 }
 
 }  // namespace
@@ -92,7 +132,7 @@ int make_sample(const SampleRequest& request) {
 int solve_ik_command(const IkRequest& request) {
   try {
     const kinematics::Robot robot = io::load_robot(request.robot);
-    const Eigen::Isometry3d T_flange_tcp = pose_from_xyzabc(request.tool, "--tool");
+    const Eigen::Isometry3d T_flange_tcp = pose_from_xyzabc(ik_tool(request.tool), "--tool");
     const Eigen::Isometry3d T_tcp_flange = T_flange_tcp.inverse();
 
     std::ifstream file;
@@ -122,17 +162,9 @@ int solve_ik_command(const IkRequest& request) {
       }
       std::vector<double> v;
       for (const auto& cell : cells) {
-        std::size_t used = 0;
-        double value = 0;
-        try {
-          value = std::stod(cell, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used == 0 || used != cell.size() || !std::isfinite(value)) {
-          throw ConfigError(where + ": '" + cell + "' is not a finite number");
-        }
-        v.push_back(value);
+        const std::optional<double> value = finite_number(cell);
+        if (!value) throw ConfigError(where + ": '" + cell + "' is not a finite number");
+        v.push_back(*value);
       }
       // A quaternion typed to a few digits is accepted and normalised; one far from unit length
       // is a mistake (e.g. the columns in another order).
@@ -205,6 +237,34 @@ int list_robots() {
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "robots: " << e.what() << "\n";
+    return kExitUsage;
+  }
+}
+
+int list_tools() {
+  try {
+    auto xyz = [](const Eigen::Vector3d& p) {
+      char text[96];
+      std::snprintf(text, sizeof text, "[%.3f, %.3f, %.3f]", p.x(), p.y(), p.z());
+      return std::string(text);
+    };
+    for (const auto& name : io::tool_preset_names()) {
+      const io::Tool t = io::load_tool(name);
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "%s\n  tcp (flange frame): x=%.3f y=%.3f z=%.3f mm, A=%.3f B=%.3f C=%.3f deg\n",
+                    name.c_str(), t.tcp[0], t.tcp[1], t.tcp[2], t.tcp[3], t.tcp[4], t.tcp[5]);
+      std::cout << line << "  nozzle " << t.nozzle_length_mm << " mm, mass " << t.mass_kg
+                << " kg, centre of mass (flange frame) " << xyz(t.com_mm) << " mm\n";
+      for (std::size_t k = 0; k < t.body.size(); ++k) {
+        std::cout << "  body cylinder " << k + 1 << " (TCP frame): " << xyz(t.body[k].from_mm)
+                  << " to " << xyz(t.body[k].to_mm) << " mm, radius " << t.body[k].radius_mm
+                  << " mm\n";
+      }
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "tools: " << e.what() << "\n";
     return kExitUsage;
   }
 }

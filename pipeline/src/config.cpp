@@ -8,11 +8,13 @@
 
 #include "solepath/io/error.hpp"
 #include "solepath/io/message_text.hpp"
+#include "solepath/io/tool_file.hpp"
 #include "solepath/kinematics/rotation.hpp"
 
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cctype>
 #include <cmath>
@@ -363,9 +365,11 @@ class Lister {
 
   template <typename Options>
   void section(std::string_view name, const Options& options) {
-    section_ = std::string(name) + ".";
+    // Nested for a mapping inside a section (export.flow_output.index).
+    const std::string outer = section_;
+    section_ = outer + std::string(name) + ".";
     visit_fields(options, *this);
-    section_.clear();
+    section_ = outer;
   }
   template <typename Options>
   void derived_section(const Options&) {}
@@ -558,6 +562,62 @@ void resolve_exclusive_pairs(const Reader& reader, const std::string& origin, Jo
   exclusive(pairs[1], config.trajectory.speed_mm_s, config.trajectory.sample_time_s);
 }
 
+// The robot whose own last link reaches the gun's tip (its d7), so its tool is the flange.
+constexpr const char* kFlangeToolRobot = "paper2014";
+
+std::string default_tool_preset(const std::string& robot) {
+  return robot == kFlangeToolRobot ? "paper_gun" : "straight_gun_150";
+}
+
+/// The tool section's values from its preset (or the robot's default one), with every tool key
+/// the job sets read over them; then the refusal of a zero TCP on a real arm.
+void resolve_tool(const Json& root, const std::string& origin, const Reader& reader,
+                  JobConfig& config) {
+  const bool named = reader.was_set("tool.preset") && !config.tool.preset.empty();
+  const std::string name = named ? config.tool.preset : default_tool_preset(config.robot);
+  io::Tool tool;
+  try {
+    tool = io::load_tool(name);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(origin + ": key 'tool.preset': " + e.what());
+  } catch (const io::FileError& e) {
+    if (io::names_a_tool_file(name)) throw;  // a missing file: an input file's problem
+    throw ConfigError(origin + ": key 'tool.preset': " + e.what());
+  }
+  ToolConfig from_preset;
+  from_preset.tcp.assign(tool.tcp.begin(), tool.tcp.end());
+  from_preset.standoff_mm = config.tool.standoff_mm;
+  from_preset.nozzle_length_mm = tool.nozzle_length_mm;
+  from_preset.body_radius_mm = 0;
+  from_preset.body_length_mm = 0;
+  for (std::size_t k = 0; k < tool.body.size(); ++k) {
+    const geometry::GunCylinder& c = tool.body[k];
+    if (k == 0) {  // on the tool axis (the tool reader checks): the shorthand's cylinder
+      from_preset.body_radius_mm = c.radius_mm;
+      from_preset.body_length_mm = (c.to_mm - c.from_mm).norm();
+      continue;
+    }
+    for (const Eigen::Vector3d& p : {c.from_mm, c.to_mm}) {
+      from_preset.extra_cylinders.insert(from_preset.extra_cylinders.end(), {p.x(), p.y(), p.z()});
+    }
+    from_preset.extra_cylinders.push_back(c.radius_mm);
+  }
+  from_preset.mass_kg = tool.mass_kg;
+  from_preset.com_mm = {tool.com_mm.x(), tool.com_mm.y(), tool.com_mm.z()};
+  config.tool = from_preset;
+  Reader(root, origin).section("tool", config.tool);
+  config.tool.preset = name;
+
+  const bool zero_tcp = std::all_of(config.tool.tcp.begin(), config.tool.tcp.end(),
+                                    [](double v) { return v == 0; });
+  if (zero_tcp && config.robot != kFlangeToolRobot && !reader.was_set("tool.tcp") && !named) {
+    throw ConfigError(origin + ": key 'tool.tcp' is the flange itself (all zeros) on robot '" +
+                      io::one_line(config.robot) +
+                      "': the programs would put the flange on the glue line; name a tool "
+                      "(tool.preset) or set tool.tcp explicitly");
+  }
+}
+
 JobConfig load_job_unchecked(const std::optional<std::string>& job_file,
                              const std::vector<std::string>& overrides) {
   Json root = Json::object();
@@ -580,6 +640,7 @@ JobConfig load_job_unchecked(const std::optional<std::string>& job_file,
   visit_sections(config, reader);
   reader.check_unknown();
   resolve_exclusive_pairs(reader, origin, config);
+  resolve_tool(root, origin, reader, config);
 
   // Derived fields (tool.* into frames and the safety gate, extract_rim.normal_radius_mm into
   // resample, ...) take their values from the effective config, defaults included.
@@ -612,6 +673,12 @@ JobConfig load_job(const std::optional<std::string>& job_file,
   }
 }
 
+std::string yaml_quoted(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) quoted += c == '\'' ? std::string("''") : std::string(1, c);
+  return quoted + "'";
+}
+
 std::string effective_config_json(const JobConfig& config) {
   Writer writer;
   visit_sections(config, writer);
@@ -632,8 +699,13 @@ void CellConfig::validate() const {
   }
 }
 
+std::vector<geometry::GunCylinder> ToolConfig::body() const {
+  return geometry::gun_body(body_radius_mm, body_length_mm, nozzle_length_mm, extra_cylinders);
+}
+
 void ToolConfig::validate() const {
   options::check_fields(*this);
+  geometry::check_extra_cylinders(extra_cylinders);
   if (body_radius_mm > 0 && !(body_length_mm > 0)) {
     throw std::invalid_argument("body_length_mm = " + options::Checker::format(body_length_mm) +
                                 ": must be positive when body_radius_mm is set");

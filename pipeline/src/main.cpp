@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
                     "write each stage's output to OUT/debug/NN_stage/, and OUT/report.html");
   run_cmd->add_flag("--report", run.report, "write OUT/report.html (plots and views, offline)");
   run_cmd->add_option("--robot", run.robot, "robot preset name or YAML file");
+  run_cmd->add_option("--tool", run.tool, "tool preset name or YAML file (tool.preset)");
   run_cmd->add_option("--threads", run.threads, "worker threads (0 = all cores)")
       ->check(CLI::NonNegativeNumber);
 
@@ -153,9 +154,13 @@ int main(int argc, char** argv) {
   ik_cmd->add_option("--poses", ik.poses,
                      "CSV with header x_mm,y_mm,z_mm,qw,qx,qy,qz: flange poses in the base frame, "
                      "TCP poses with --tool (default stdin)");
-  ik_cmd->add_option("--tool", ik.tool, "flange -> TCP as x y z A B C (mm, deg)")->expected(6);
+  ik_cmd->add_option("--tool", ik.tool,
+                     "flange -> TCP as x y z A B C (mm, deg), or a tool preset name or YAML file "
+                     "(default: the flange)")
+      ->expected(1, 6);
 
-  app.add_subcommand("robots", "list the robot presets with their parameters and limits");
+  auto* robots_cmd = app.add_subcommand("robots", "list the robot presets with their parameters and limits");
+  auto* tools_cmd = app.add_subcommand("tools", "list the tool presets with their TCP, body and mass");
 
   HelpRequest help;
   auto* help_cmd = app.add_subcommand("help", "reference: `help config [SECTION]` lists every option");
@@ -187,5 +192,7 @@ int main(int argc, char** argv) {
   if (sample_cmd->parsed()) return make_sample(sample);
   if (ik_cmd->parsed()) return solve_ik_command(ik);
   if (help_cmd->parsed()) return print_help(help);
+  if (tools_cmd->parsed()) return list_tools();
+  (void)robots_cmd;
   return list_robots();
 }

@@ -169,6 +169,7 @@ int run_job(const RunRequest& request) {
   chain.load_config = [&request] {
     auto overrides = request.overrides;
     if (request.robot) overrides.push_back("robot=" + *request.robot);
+    if (request.tool) overrides.push_back("tool.preset=" + yaml_quoted(*request.tool));
     return load_job(request.job, overrides);
   };
   return run_chain(chain);

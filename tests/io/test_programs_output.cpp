@@ -1027,11 +1027,11 @@ TEST(ProgramHeader, NamesVersionInputHashesRobotToolAndWorkObject) {
   const std::string& mod = file_named(sets, "rapid", ".mod").text;
   EXPECT_NE(mod.find("PERS tooldata tGun := [TRUE,[[5.000,-3.000,120.000],["), std::string::npos);
   EXPECT_NE(mod.find("PERS wobjdata wSole := [FALSE,TRUE,\"\",[[420.000,-40.000,150.000],["), std::string::npos);
-  EXPECT_NE(file_named(sets, "krl", ".src").text.find("TOOL_DATA[1]={X 5.000,Y -3.000,Z 120.000,"), std::string::npos);
+  EXPECT_NE(file_named(sets, "krl", ".dat").text.find("DECL FRAME TGUN={X 5.000,Y -3.000,Z 120.000,"), std::string::npos);
   EXPECT_NE(file_named(sets, "urscript", ".script").text.find("set_tcp(p[0.0050000, -0.0030000, 0.1200000,"),
             std::string::npos);
   EXPECT_NE(file_named(sets, "fanuc", ".ls").text.find("!UF1 X 420.000 Y -40.000 ;"), std::string::npos);
-  EXPECT_NE(file_named(sets, "fanuc", ".ls").text.find("!UT1 X 5.000 Y -3.000 ;"), std::string::npos);
+  EXPECT_NE(file_named(sets, "fanuc", ".ls").text.find("!UT9 X 5.000 Y -3.000 ;"), std::string::npos);
 }
 
 TEST(ProgramHeader, UrScriptForAnotherRobotIsAFormatDemonstration) {
@@ -1208,6 +1208,209 @@ TEST(ProgramSafety, BadNamesAndFormatsAreUsageErrors) {
   zero.glue_output = 0;
   EXPECT_THROW(make_programs(c.trajectory, c.robot, c.cell, zero, "arc", context()),
                std::invalid_argument);
+}
+
+// ---- the tool each program sets, read back from its own text ------------------------------------
+
+/// The first match of `pattern` in `text` (its groups), or a failure.
+std::smatch find_match(const std::string& text, const std::string& pattern) {
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex(pattern))) ADD_FAILURE() << "no match for " << pattern;
+  return m;
+}
+
+ExportOptions with_tool(ExportOptions options) {
+  options.tool_name = "angled_gun_45";
+  options.tool_mass_kg = 1.5;
+  options.tool_com_mm = {12, -4, 85};
+  return options;
+}
+
+TEST(ProgramTool, EveryProgramSetsThePlannedToolAndPayloadFromItsOwnNumbers) {
+  const Case c = kuka_case();  // tool: [5, -3, 120] mm, turned 15 deg about y and 30 deg about z
+  const ExportOptions options = with_tool(all_formats());
+  const auto sets = make_programs(c.trajectory, c.robot, c.cell, options, "arc", context());
+  const Isometry3d& T = c.cell.T_flange_tcp;
+  const std::string number = R"((-?\d+\.\d+))";
+
+  // KRL: a FRAME and a LOAD of the .dat, assigned to $TOOL and $LOAD in the .src.
+  const std::string& dat = file_named(sets, "krl", ".dat").text;
+  const std::string& src = file_named(sets, "krl", ".src").text;
+  std::smatch m = find_match(dat, "DECL FRAME TGUN=\\{X " + number + ",Y " + number + ",Z " + number +
+                                      ",A " + number + ",B " + number + ",C " + number + "\\}");
+  expect_pose(T, Vector3d(to_number(m[1]), to_number(m[2]), to_number(m[3])),
+              rot_z(to_number(m[4]) * kDeg) * rot_y(to_number(m[5]) * kDeg) * rot_x(to_number(m[6]) * kDeg),
+              "KRL TGUN");
+  m = find_match(dat, "DECL LOAD LGUN=\\{M " + number + ",CM \\{X " + number + ",Y " + number + ",Z " + number);
+  EXPECT_DOUBLE_EQ(to_number(m[1]), 1.5);
+  EXPECT_DOUBLE_EQ(to_number(m[2]), 12);
+  EXPECT_DOUBLE_EQ(to_number(m[3]), -4);
+  EXPECT_DOUBLE_EQ(to_number(m[4]), 85);
+  EXPECT_NE(src.find("\n$TOOL=TGUN\r"), std::string::npos);
+  EXPECT_NE(src.find("\n$LOAD=LGUN\r"), std::string::npos);
+  EXPECT_EQ(src.find("TOOL_DATA["), std::string::npos) << "no numbered tool is selected";
+  EXPECT_NE(src.find("tool: angled_gun_45 (tool.preset), set by this program"), std::string::npos);
+
+  // RAPID: PERS tooldata tGun := [robhold, [trans, rot], [mass, cog, ...]].
+  const std::string& mod = file_named(sets, "rapid", ".mod").text;
+  m = find_match(mod, "PERS tooldata tGun := \\[TRUE,\\[\\[" + number + "," + number + "," + number + "\\],\\[" +
+                          number + "," + number + "," + number + "," + number + "\\]\\],\\[" + number + ",\\[" +
+                          number + "," + number + "," + number + "\\]");
+  expect_pose(T, Vector3d(to_number(m[1]), to_number(m[2]), to_number(m[3])),
+              from_wxyz(to_number(m[4]), to_number(m[5]), to_number(m[6]), to_number(m[7])), "RAPID tGun");
+  EXPECT_DOUBLE_EQ(to_number(m[8]), 1.5);
+  EXPECT_DOUBLE_EQ(to_number(m[9]), 12);
+  EXPECT_DOUBLE_EQ(to_number(m[10]), -4);
+  EXPECT_DOUBLE_EQ(to_number(m[11]), 85);
+
+  // URScript: set_tcp(p[m, rad]) and set_payload(kg, [m]).
+  const std::string& script = file_named(sets, "urscript", ".script").text;
+  m = find_match(script, "set_tcp\\(p\\[" + number + ", " + number + ", " + number + ", " + number + ", " +
+                             number + ", " + number + "\\]\\)");
+  expect_pose(T, 1000 * Vector3d(to_number(m[1]), to_number(m[2]), to_number(m[3])),
+              from_rotvec(Vector3d(to_number(m[4]), to_number(m[5]), to_number(m[6]))), "UR set_tcp");
+  m = find_match(script, "set_payload\\(" + number + ", \\[" + number + ", " + number + ", " + number + "\\]\\)");
+  EXPECT_DOUBLE_EQ(to_number(m[1]), 1.5);
+  EXPECT_NEAR(to_number(m[2]), 0.012, 1e-9);
+  EXPECT_NEAR(to_number(m[3]), -0.004, 1e-9);
+  EXPECT_NEAR(to_number(m[4]), 0.085, 1e-9);
+
+  // Fanuc: PR[m,1..6] = X Y Z W P R, then UTOOL[n]=PR[m] and UTOOL_NUM=n; the moves use UT n.
+  ExportOptions fanuc = options;
+  fanuc.fanuc_utool = 7;
+  fanuc.fanuc_tool_register = 42;
+  const auto fanuc_sets = make_programs(c.trajectory, c.robot, c.cell, fanuc, "arc", context());
+  const std::string& ls = file_named(fanuc_sets, "fanuc", ".ls").text;
+  std::array<double, 6> e{};
+  for (int k = 0; k < 6; ++k) {
+    m = find_match(ls, "PR\\[42," + std::to_string(k + 1) + "\\]=" + number + " ;");
+    e[static_cast<std::size_t>(k)] = to_number(m[1]);
+  }
+  expect_pose(T, Vector3d(e[0], e[1], e[2]), rot_z(e[5] * kDeg) * rot_y(e[4] * kDeg) * rot_x(e[3] * kDeg),
+              "Fanuc PR[42]");
+  const auto register_at = ls.find("PR[42]=LPOS ;"), utool_at = ls.find("UTOOL[7]=PR[42] ;"),
+             select_at = ls.find("UTOOL_NUM=7 ;"), first_move = ls.find("J P[1]");
+  ASSERT_NE(register_at, std::string::npos);
+  ASSERT_NE(utool_at, std::string::npos);
+  ASSERT_NE(select_at, std::string::npos);
+  EXPECT_LT(register_at, utool_at);
+  EXPECT_LT(utool_at, select_at);
+  EXPECT_LT(select_at, first_move);
+  EXPECT_NE(ls.find("UT : 7,"), std::string::npos);
+  EXPECT_EQ(ls.find("UT : 1,"), std::string::npos);
+  EXPECT_NE(ls.find("OVERWRITES UTOOL[7]"), std::string::npos) << "the header says what it overwrites";
+}
+
+// ---- the flow output ----------------------------------------------------------------------------------
+
+/// The arc with every third process move at half speed (its rows later): the trajectory's target
+/// is 40 mm/s.
+Case slowed_case() {
+  Case c = kuka_case();
+  c.trajectory.target_speed_mm_s = 40;
+  double shift = 0;
+  for (std::size_t i = 1; i < c.trajectory.points.size(); ++i) {
+    auto& row = c.trajectory.points[i];
+    if (row.segment == Segment::process && c.trajectory.points[i - 1].segment == Segment::process &&
+        i % 3 == 0) {
+      shift += row.t - c.trajectory.points[i - 1].t;  // this move takes twice as long
+    }
+    row.t += shift;
+  }
+  return c;
+}
+
+/// The flow value each move should have, from the rows' own chord and time step.
+std::vector<double> expected_flow(const Case& c, const FlowOutput& flow) {
+  const auto& rows = c.trajectory.points;
+  std::vector<double> values(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::size_t from = i == 0 ? 1 : i;  // row 0's move is the joint move; it takes row 1's speed
+    const double chord = (rows[from].T_base_tcp.translation() - rows[from - 1].T_base_tcp.translation()).norm();
+    const double speed = chord / (rows[from].t - rows[from - 1].t);
+    values[i] = std::min(1.0, std::max(flow.min, flow.at_target * speed / c.trajectory.target_speed_mm_s));
+  }
+  return values;
+}
+
+TEST(ProgramFlow, EveryProgramScalesTheAnalogOutputWithEachMovesSpeedClampedAtMin) {
+  const Case c = slowed_case();
+  ExportOptions options = all_formats();
+  options.flow_output = {1, 0.8, 0.5};
+  const auto sets = make_programs(c.trajectory, c.robot, c.cell, options, "arc", context());
+  const std::vector<double> expected = expected_flow(c, options.flow_output);
+  ASSERT_GT(*std::max_element(expected.begin(), expected.end()), 0.79);
+  ASSERT_DOUBLE_EQ(*std::min_element(expected.begin(), expected.end()), 0.5) << "the floor binds";
+
+  // KRL, RAPID, Fanuc: the value in force at each move (set before it when it changes).
+  struct Reader {
+    const char* format;
+    const char* suffix;
+    std::regex set, move;
+  };
+  const std::vector<Reader> readers = {
+      {"krl", ".src", std::regex(R"(^(?:TRIGGER WHEN DISTANCE=0 DELAY=0 DO )?\$ANOUT\[1\]=(\S+)$)"),
+       std::regex(R"(^LIN XP\d+)")},
+      {"rapid", ".mod", std::regex(R"(^\s*SetAO aoFlow, (\S+);$)"), std::regex(R"(^\s*(MoveL|TriggL) p\d+)")},
+      {"fanuc", ".ls", std::regex(R"(^\s*\d+:\s*AO\[1\]=(\S+) ;$)"), std::regex(R"(^\s*\d+:L P\[\d+\])")},
+  };
+  for (const Reader& reader : readers) {
+    std::vector<double> seen;
+    double current = NAN;
+    bool after_last_move = false;
+    for (const std::string& line : lines_of(file_named(sets, reader.format, reader.suffix).text)) {
+      std::smatch m;
+      if (std::regex_search(line, m, reader.set)) {
+        current = to_number(m[1]);
+        if (seen.size() == expected.size()) after_last_move = true;
+      } else if (std::regex_search(line, m, reader.move)) {
+        seen.push_back(current);
+      }
+    }
+    ASSERT_EQ(seen.size(), expected.size()) << reader.format;
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      EXPECT_NEAR(seen[i], expected[i], 0.5e-3 + 1e-12) << reader.format << " move " << i;
+    }
+    EXPECT_TRUE(after_last_move) << reader.format << ": the output is reset after the last move";
+  }
+
+  // URScript follows the measured speed in a thread: the formula's numbers, read back.
+  const std::string& script = file_named(sets, "urscript", ".script").text;
+  const std::smatch m = find_match(script, R"(f = (\S+) \* speed / (\S+)\n\s*if f < (\S+):)");
+  EXPECT_DOUBLE_EQ(to_number(m[1]), 0.8);
+  EXPECT_DOUBLE_EQ(to_number(m[2]), 40);
+  EXPECT_DOUBLE_EQ(to_number(m[3]), 0.5);
+  EXPECT_NE(script.find("set_standard_analog_out(1, f)"), std::string::npos);
+  EXPECT_LT(script.find("flow_thread = run flow()"), script.find("movel("));
+  EXPECT_NE(script.find("kill flow_thread"), std::string::npos);
+}
+
+TEST(ProgramFlow, WithoutItNoAnalogOutputIsWrittenAndBadValuesAreRefused) {
+  const Case c = slowed_case();
+  const auto sets = make_programs(c.trajectory, c.robot, c.cell, all_formats(), "arc", context());
+  for (const ProgramSet& set : sets) {
+    for (const ProgramFile& file : set.files) {
+      for (const char* word : {"ANOUT", "SetAO", "analog_out", "AO["}) {
+        EXPECT_EQ(file.text.find(word), std::string::npos) << file.file_name << ": " << word;
+      }
+    }
+  }
+  ExportOptions krl;
+  krl.formats = {"krl"};
+  krl.flow_output = {1, 1.5, 0};  // $ANOUT takes at most 1
+  EXPECT_THROW(make_programs(c.trajectory, c.robot, c.cell, krl, "arc", context()), std::invalid_argument);
+  ExportOptions ur;
+  ur.formats = {"urscript"};
+  ur.flow_output = {2, 0.5, 0};  // two standard analog outputs, 0 and 1
+  EXPECT_THROW(make_programs(c.trajectory, c.robot, c.cell, ur, "arc", context()), std::invalid_argument);
+  ExportOptions floor_above = all_formats();
+  floor_above.flow_output = {1, 0.5, 0.6};
+  EXPECT_THROW(floor_above.validate(), std::invalid_argument);
+  Case no_target = c;
+  no_target.trajectory.target_speed_mm_s = 0;
+  ExportOptions flow = all_formats();
+  flow.flow_output = {1, 0.5, 0.1};
+  EXPECT_THROW(make_programs(no_target.trajectory, c.robot, c.cell, flow, "arc", context()), std::runtime_error);
 }
 
 }  // namespace

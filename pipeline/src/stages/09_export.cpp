@@ -7,6 +7,7 @@
 #include "solepath/pipeline/commands.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 namespace solepath::pipeline {
@@ -74,6 +75,21 @@ class ExportStage final : public Stage {
       programs.push_back({{"format", set.format}, {"files", files}});
     }
     state.report[names::kProgramsSection] = programs;
+    // Where the bead slows below its target and no analog output lowers the flow with it, the
+    // bead thickens there: say so (export.flow_output, docs/programs.md).
+    Json warnings = Json::array();
+    if (!state.config.export_options.flow_output.enabled()) {
+      for (const kinematics::SlowDown& sd : state.trajectory.slowdowns) {
+        char text[320];
+        std::snprintf(text, sizeof text,
+                      "the bead slows to %.1f mm/s (target %.1f) from %.1f to %.1f mm along the "
+                      "rim (joint %d, %s limit) with the gun's flow unchanged: set "
+                      "export.flow_output to scale it with the speed",
+                      sd.min_speed_mm_s, state.trajectory.target_speed_mm_s, sd.from_mm, sd.to_mm,
+                      sd.joint, sd.limit.c_str());
+        warnings.push_back(std::string(text));
+      }
+    }
     state.report[names::kSafetySection] = {
         {"safe", state.safety.safe()},
         {"problems", state.safety.problems},
@@ -82,7 +98,8 @@ class ExportStage final : public Stage {
         {"max_line_step_deg", state.safety.max_line_step_deg},
         {"min_wrist_deg", state.safety.min_wrist_deg},
         {"poses_checked", state.safety.poses_checked},
-        {"body_rays", state.safety.body_rays}};
+        {"body_rays", state.safety.body_rays},
+        {"warnings", warnings}};
     summary = {{names::kProgramsSection, programs},
                {names::kSafetySection, state.report[names::kSafetySection]}};
     return summary;

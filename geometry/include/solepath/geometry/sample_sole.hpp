@@ -4,7 +4,8 @@
 // bonding surface. The heel tip is at the origin. The bottom is flat at z = 0; the top (the
 // bonding surface, +z) is a smooth height function z = h(x, y) with toe spring, heel lift and a
 // crown; the side wall is vertical along an outline that is a smooth closed curve with a concave
-// medial arch. The mesh is watertight, manifold and oriented outward. docs/samples.md gives the
+// medial arch. The insole is a shell instead (its bottom follows the top), the tread's top has
+// lugs. The mesh is watertight, manifold and oriented outward. docs/samples.md gives the
 // formulas and every constant.
 #pragma once
 
@@ -55,6 +56,19 @@ struct SampleShape {
   double crown_mm = 2;       ///< extra height along y = 0, fading toward the edges
   double ripple_mm = 0;      ///< amplitude of waves along x
   int ripple_waves = 7;      ///< number of ripple wavelengths over the length
+  // The insole's terms (docs/samples.md): a shell of constant vertical thickness whose heel cup
+  // rises toward the outline and whose arch bump stands on the medial side.
+  double shell_mm = 0;       ///< > 0: the bottom is top - shell_mm (an insole); 0: flat at z = 0
+  double cup_mm = 0;         ///< heel cup: rise of the top at the heel's outline
+  double arch_mm = 0;        ///< arch bump: its height on the medial side at the waist
+  // The tread's lugs: bands across the sole (along y), tread_period_mm apart, tread_depth_mm
+  // from groove to lug, with walls at tread_wall_deg at their steepest.
+  double tread_depth_mm = 0;
+  double tread_period_mm = 20;
+  double tread_wall_deg = 68;
+  /// The profile's sharpness k (set by sample_shape from the three above): the lug profile is
+  /// (depth / 2) tanh(k sin(2 pi x / period)) / tanh(k), steepest where it crosses its middle.
+  double tread_k = 0;
 
   Eigen::Vector2d outline(double t) const;          ///< c(t), mm
   Eigen::Vector2d outline_d1(double t) const;       ///< dc/dt, mm/rad
@@ -66,6 +80,7 @@ struct SampleShape {
   double heel_radius() const;                       ///< radius of curvature at the heel tip, mm
   double toe_radius() const;                        ///< radius of curvature at the toe tip, mm
   double top(double x, double y) const;             ///< h(x, y), mm
+  double bottom(double x, double y) const;          ///< the bottom's z: 0, or h - shell_mm
   Eigen::Vector2d top_gradient(double x, double y) const;  ///< (dh/dx, dh/dy), unitless
   Eigen::Vector3d top_normal(double x, double y) const;    ///< unit, (-h_x, -h_y, 1) normalised
   /// The true rim point at outline parameter t for inset d: c(t) - d n(t), draped onto z = h.

@@ -163,9 +163,11 @@ struct FramesOptions {
   /// this standard deviation (mm of arc length) so the wrist can follow; 0 = off. Needs the
   /// sole's ray caster (make_frames' `sole`).
   double clear_body_mm = 0;
-  /// The gun's body, a cylinder on the tool axis from nozzle_length_mm behind the TCP to
+  /// The gun body's first cylinder, on the tool axis from nozzle_length_mm behind the TCP to
   /// nozzle_length_mm + body_length_mm (config: tool.body_radius_mm, tool.body_length_mm,
-  /// tool.nozzle_length_mm, the same body export's safety check tests); radius 0 = no body.
+  /// tool.nozzle_length_mm); radius 0 = no body. Round about the tool axis, so its clearance
+  /// does not depend on the spin ik chooses; the tool's further cylinders (tool.extra_cylinders,
+  /// not round about the axis) are left to export's safety check (docs/tools.md).
   double body_radius_mm = 15;
   double body_length_mm = 150;
   double nozzle_length_mm = 10;

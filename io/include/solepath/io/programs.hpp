@@ -12,11 +12,28 @@
 #include <string>
 #include <vector>
 
-namespace solepath::geometry {
-class RayCaster;
-}  // namespace solepath::geometry
+#include "solepath/geometry/tool_body.hpp"
 
 namespace solepath::io {
+
+/// The gun's flow as an analog output that follows the TCP speed (docs/programs.md): on each
+/// move value = max(min, at_target x speed / target speed). at_target 0 = none; a slowdown
+/// below the target speed is then a warning in the report.
+struct FlowOutput {
+  int index = 0;           ///< the analog output
+  double at_target = 0;    ///< its value at the target speed (the controller's units); 0 = none
+  double min = 0;          ///< the floor
+  bool enabled() const noexcept { return at_target != 0; }
+  void validate() const;
+};
+
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, FlowOutput>
+void visit_fields(Self& o, Visitor& v) {
+  v.integer({"index", "", "analog output of the gun's flow: KRL $ANOUT[1..32], RAPID signal ao<n>, URScript standard analog out 0..1, Fanuc AO[1..32767]"}, o.index, options::Range{0, 32767});
+  v.number({"at_target", "", "the output's value at the target speed, in the controller's units (KRL: fraction of full scale up to 1, URScript: 0..1); 0 = no flow output, a slowdown is then a warning"}, o.at_target, options::kNonNegative);
+  v.number({"min", "", "the output's floor, from 0 to at_target: no move's value is below it"}, o.min, options::kNonNegative);
+}
 
 struct ExportOptions {
   std::vector<std::string> formats;   ///< "krl", "rapid", "urscript", "fanuc"; empty = by vendor
@@ -29,6 +46,16 @@ struct ExportOptions {
   // The safety gate's margins (SafetyOptions takes them from here).
   double joint_margin_deg = 1;        ///< every joint at least this far inside its limits
   double wrist_margin_deg = 1;        ///< the wrist at least this far from its singularity
+  /// Fanuc: the numbered tool frame UTOOL[n] and position register PR[m] the program writes
+  /// the planned tool into (a TP program cannot hold a tool frame of its own); the header says so.
+  FlowOutput flow_output;             ///< config key "export.flow_output"
+  int fanuc_utool = 9;
+  int fanuc_tool_register = 99;
+  // The tool the programs set (derived from tool.*): its name, mass and centre of mass (flange
+  // frame); the TCP itself is Cell::T_flange_tcp.
+  std::string tool_name;
+  double tool_mass_kg = 0;
+  std::vector<double> tool_com_mm{0, 0, 0};
   void validate() const;
 };
 
@@ -45,6 +72,12 @@ void visit_fields(Self& o, Visitor& v) {
   v.flag({"force", "", "write the programs even when a safety check fails, with a WARNING line per problem in every file"}, o.force);
   v.number({"joint_margin_deg", "deg", "every joint, at every row and along every move, at least this far inside its limits"}, o.joint_margin_deg, options::kNonNegative);
   v.number({"wrist_margin_deg", "deg", "the wrist at least this far from its singularity, at rows and along the moves"}, o.wrist_margin_deg, Range{0, 90, false, true});
+  v.section("flow_output", o.flow_output);
+  v.integer({"fanuc_utool", "", "Fanuc: the user tool number UTOOL[n] the program overwrites with the planned tool and selects"}, o.fanuc_utool, Range{1, 10});
+  v.integer({"fanuc_tool_register", "", "Fanuc: the position register PR[m] the program fills with the tool frame before UTOOL[n]=PR[m]"}, o.fanuc_tool_register, Range{1, 100});
+  v.text({"tool_name", "", "the tool", "tool.preset"}, o.tool_name);
+  v.number({"tool_mass_kg", "kg", "the tool's mass", "tool.mass_kg"}, o.tool_mass_kg, options::kNonNegative);
+  v.numbers({"tool_com_mm", "mm", "the tool's centre of mass", "tool.com_mm"}, o.tool_com_mm, options::ListShape{3}, options::kFinite);
 }
 
 struct ProgramFile {
@@ -109,6 +142,11 @@ struct SafetyOptions {
   double body_radius_mm = 0;
   double body_length_mm = 0;
   double nozzle_length_mm = 0;
+  /// The body's further cylinders (tool.extra_cylinders: 7 numbers each, TCP frame), checked
+  /// as the first at every pose.
+  std::vector<double> extra_cylinders;
+  /// The whole body in the TCP frame (geometry::gun_body of the fields above).
+  std::vector<geometry::GunCylinder> body() const;
   /// Each move is checked as the controller interpolates it (position straight, orientation by
   /// slerp) at poses at most this far apart.
   double line_step_mm = 1;
@@ -128,6 +166,7 @@ void visit_fields(Self& o, Visitor& v) {
   v.number({"body_radius_mm", "mm", "the gun's body", "tool.body_radius_mm"}, o.body_radius_mm, options::kNonNegative);
   v.number({"body_length_mm", "mm", "the gun's body", "tool.body_length_mm"}, o.body_length_mm, options::kNonNegative);
   v.number({"nozzle_length_mm", "mm", "the nozzle", "tool.nozzle_length_mm"}, o.nozzle_length_mm, options::kNonNegative);
+  v.numbers({"extra_cylinders", "mm", "the gun's further cylinders", "tool.extra_cylinders"}, o.extra_cylinders, options::ListShape{0, true}, options::kFinite);
 }
 
 struct SafetyReport {

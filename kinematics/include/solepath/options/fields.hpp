@@ -136,6 +136,18 @@ class Checker {
   }
   void flag(const Info&, const bool&) const {}
   void text(const Info&, const std::string&) const {}
+  /// A mapping inside a section (export.flow_output): its own struct's validate() checks it.
+  template <typename Options>
+  void section(std::string_view name, const Options& options) const {
+    try {
+      options.validate();
+    } catch (const FieldError& e) {
+      if (e.qualified()) throw;
+      throw FieldError(std::string(name) + "." + e.what(), false, "");
+    } catch (const std::invalid_argument& e) {
+      throw FieldError(std::string(name) + "." + e.what(), false, "");
+    }
+  }
   template <typename List>
   void numbers(const Info& info, const List& list, ListShape shape, Range range) const {
     const bool empty_ok = shape.may_be_empty && list.size() == 0;

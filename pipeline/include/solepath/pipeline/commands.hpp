@@ -17,6 +17,7 @@ struct RunRequest {
   bool dump = false;                    ///< also writes report.html
   bool report = false;                  ///< report.html without the dumps
   std::optional<std::string> robot;     ///< overrides the job's robot
+  std::optional<std::string> tool;      ///< overrides the job's tool.preset
   int threads = 0;                      ///< 0 = all cores
 };
 
@@ -108,11 +109,15 @@ int make_sample(const SampleRequest& request);
 struct IkRequest {
   std::string robot;
   std::optional<std::string> poses;       ///< CSV file (see above); else stdin
-  std::vector<double> tool{0, 0, 0, 0, 0, 0};  ///< flange -> TCP as [x, y, z, A, B, C] (mm, deg)
+  /// Six numbers, flange -> TCP as [x, y, z, A, B, C] (mm, deg), or one: a tool preset name or
+  /// tool file whose TCP is used; empty = the flange.
+  std::vector<std::string> tool;
 };
 int solve_ik_command(const IkRequest& request);
 
 int list_robots();
+/// `solepath tools`: every tool preset with its TCP, body cylinders, mass and centre of mass.
+int list_tools();
 
 /// The version string "X.Y.Z".
 const char* version();

@@ -44,14 +44,28 @@ void visit_fields(Self& o, Visitor& v) {
   v.numbers({"workspace_mm", "mm", "the box every TCP position must stay in, base frame, [xmin, ymin, zmin, xmax, ymax, zmax]; empty = none"}, o.workspace_mm, options::ListShape{6, true}, options::kFinite);
 }
 
+/// The tool (glue gun, docs/tools.md): a preset or tool file gives every value, any other key
+/// set in the job overrides that value. The defaults below are paper_gun's, the default tool of
+/// paper2014 (straight_gun_150 is every other robot's).
 struct ToolConfig {
+  /// A tool preset name (solepath tools) or a tool YAML file. Not set in the job (or empty): the
+  /// robot's default, paper_gun on paper2014 and straight_gun_150 on every other robot. The
+  /// effective config holds the preset actually used.
+  std::string preset = "paper_gun";
   std::vector<double> tcp{0, 0, 0, 0, 0, 0};  ///< flange -> TCP as [x, y, z, A, B, C]
   double standoff_mm = 0;                     ///< TCP this far out along the surface normal
-  /// The gun's body, a cylinder on the tool axis behind a nozzle, checked against the sole mesh
-  /// before export (docs/safety.md); radius 0 = not checked. A 30 mm gun behind a 10 mm nozzle.
+  /// The one-cylinder shorthand for the body's first cylinder, on the tool axis behind the
+  /// nozzle, checked against the sole mesh before export (docs/safety.md); radius 0 = none.
   double body_radius_mm = 15;
   double body_length_mm = 150;
   double nozzle_length_mm = 10;
+  /// The body's further cylinders in the TCP frame, 7 numbers each (from x, y, z, to x, y, z,
+  /// radius; geometry::gun_body).
+  std::vector<double> extra_cylinders;
+  double mass_kg = 1;                             ///< the gun's mass, for the programs' payload
+  std::vector<double> com_mm{0, 0, -97.5};        ///< its centre of mass in the flange frame
+  /// The whole body in the TCP frame: the one accessor every collision check uses.
+  std::vector<geometry::GunCylinder> body() const;
   void validate() const;
 };
 
@@ -59,11 +73,15 @@ template <typename Self, typename Visitor>
   requires std::same_as<std::remove_const_t<Self>, ToolConfig>
 void visit_fields(Self& o, Visitor& v) {
   using options::kNonNegative;
-  v.numbers({"tcp", "mm, deg", "flange to TCP as [x, y, z, A, B, C]; the paper robot's d7 already reaches the gun tip"}, o.tcp, options::ListShape{6}, options::kFinite);
+  v.text({"preset", "", "tool preset name (solepath tools) or tool YAML file the other tool keys start from (run --tool overrides); not set or empty: paper_gun on paper2014, straight_gun_150 on every other robot"}, o.preset);
+  v.numbers({"tcp", "mm, deg", "flange to TCP as [x, y, z, A, B, C]; the paper robot's d7 already reaches the gun tip; a zero TCP on any robot but paper2014 must be set explicitly"}, o.tcp, options::ListShape{6}, options::kFinite);
   v.number({"standoff_mm", "mm", "TCP distance out along the surface normal"}, o.standoff_mm, kNonNegative);
-  v.number({"body_radius_mm", "mm", "the gun's body, a cylinder on the tool axis checked against the sole before export (frames.clear_body_mm leans away from it); 0 = not checked"}, o.body_radius_mm, kNonNegative);
-  v.number({"body_length_mm", "mm", "the body's length"}, o.body_length_mm, kNonNegative);
-  v.number({"nozzle_length_mm", "mm", "the nozzle in front of the body (TCP to the body's front face); it touches the sole by design and is not checked"}, o.nozzle_length_mm, kNonNegative);
+  v.number({"body_radius_mm", "mm", "the gun's first body cylinder (the one-cylinder shorthand, on the tool axis), checked against the sole before export (frames.clear_body_mm leans away from it); 0 = none"}, o.body_radius_mm, kNonNegative);
+  v.number({"body_length_mm", "mm", "the first cylinder's length"}, o.body_length_mm, kNonNegative);
+  v.number({"nozzle_length_mm", "mm", "the nozzle in front of the body (TCP to the first cylinder's front face); it touches the sole by design and is not checked"}, o.nozzle_length_mm, kNonNegative);
+  v.numbers({"extra_cylinders", "mm", "the body's further cylinders in the TCP frame, 7 numbers each: from x, y, z, to x, y, z, radius (export's safety gate checks them)"}, o.extra_cylinders, options::ListShape{0, true}, options::kFinite);
+  v.number({"mass_kg", "kg", "the gun's mass, set as the payload by every program"}, o.mass_kg, kNonNegative);
+  v.numbers({"com_mm", "mm", "the gun's centre of mass in the flange frame [x, y, z]"}, o.com_mm, options::ListShape{3}, options::kFinite);
 }
 
 struct JobConfig {
@@ -90,6 +108,10 @@ struct JobConfig {
 /// ConfigError for any content problem.
 JobConfig load_job(const std::optional<std::string>& job_file,
                    const std::vector<std::string>& overrides);
+
+/// `text` as a single-quoted YAML scalar, for an override built from a command-line value
+/// ("tool.preset=" + yaml_quoted(name)): read back, it is the same string whatever it holds.
+std::string yaml_quoted(const std::string& text);
 
 /// Every option with its value, nested like the job file, as pretty-printed JSON.
 std::string effective_config_json(const JobConfig& config);
