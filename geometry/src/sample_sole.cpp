@@ -56,13 +56,13 @@ constexpr int kMaxTriangles = 20'000'000;
 constexpr double kMinLength = 100;
 constexpr double kMaxLength = 500;
 
-// The insole's heel cup: an ellipse round the heel, its centre on the centre line at the heel
-// circle's centre (x = heel radius), through the heel tip and the outline at that x. The top
-// rises as ((u - u0) / (1 - u0))^3 once the ellipse's normalised radius u passes u0 (C2), and the
+// The insole's heel cup (cup_radius below): a normalised radius u that is 1 on the heel's outline
+// (nearly: behind the heel circle's centre it is an ellipse through the heel tip). The top rises as ((u - u0) / (1 - u0))^3 once the ellipse's normalised radius u passes u0 (C2), and the
 // whole cup fades out along x past the heel.
 constexpr double kCupStart = 0.5;        // u0
 constexpr double kCupFadeCentre = 0.30;  // xi where the cup is half gone
 constexpr double kCupFadeWidth = 0.05;
+constexpr double kCupBlendXi = 0.02;     // width of the smooth max of xi and the heel's centre
 // The arch bump: a Gaussian on the medial side of the waist (xi, eta = y / L, and its widths).
 constexpr double kArchXi = 0.40, kArchEta = 0.07;
 constexpr double kArchXiWidth = 0.09, kArchEtaWidth = 0.06;
@@ -190,15 +190,33 @@ SampleShape shape_at_length(const ShapeDef& def, double length) {
   return shape;
 }
 
-/// The heel cup's ellipse: centre, semi-axes, and where u starts the rise.
-struct CupGeometry {
-  double xc, yc, ax, by;
+/// The heel cup's normalised radius u at (x, y) and its gradient: u^2 = (min(0, x - x_c) / a)^2
+/// + ((y - m(xi')) / w(xi'))^2, with x_c = a the heel circle's centre and xi' a smooth maximum of
+/// xi and xi_c = x_c / L. Behind x_c that is an ellipse through the heel tip and the outline at
+/// x_c; beside and past it the outline's own centre line and half-width, so u = 1 on the outline
+/// along the sides and the cup's wall stands as high all round the heel.
+struct CupRadius {
+  double u = 0;
+  Eigen::Vector2d du = Eigen::Vector2d::Zero();
 };
-CupGeometry cup_geometry(const SampleShape& shape) {
-  const double xc = shape.heel_radius();
-  const double xi = xc / shape.length;
-  const double half_width = 2 * std::sqrt(xi * (1 - xi)) * evaluate(shape.half_width, xi).v;
-  return {xc, shape.centre_line(xc), xc, half_width};
+CupRadius cup_radius(const SampleShape& shape, double x, double y) {
+  const double L = shape.length;
+  const double xc = shape.heel_radius(), xi_c = xc / L, xi = x / L;
+  const double v = (xi - xi_c) / kCupBlendXi;
+  const double xi_m = xi_c + kCupBlendXi * softplus(v);  // smooth max(xi, xi_c)
+  const double d_xi_m = logistic(v) / L;                 // d xi_m / dx
+  const PolyValue f = evaluate(shape.half_width, xi_m), m = evaluate(shape.centre, xi_m);
+  const double root = std::sqrt(xi_m * (1 - xi_m));
+  const double w = 2 * root * f.v;
+  const double dw = 2 * ((1 - 2 * xi_m) / (2 * root) * f.v + root * f.d1);  // dw / dxi
+  const double dx = std::min(0.0, x - xc) / xc, dy = (y - m.v) / w;
+  CupRadius r;
+  r.u = std::sqrt(dx * dx + dy * dy);
+  if (r.u > 0) {
+    const double ddy_dx = -(m.d1 * w + (y - m.v) * dw) / (w * w) * d_xi_m;
+    r.du = Eigen::Vector2d(dx / xc + dy * ddy_dx, dy / w) / r.u;
+  }
+  return r;
 }
 
 }  // namespace
@@ -312,9 +330,7 @@ double SampleShape::top(double x, double y) const {
   const double ripple = ripple_mm * std::sin(kTwoPi * ripple_waves * xi);
   double h = base_mm + heel + toe_spring_mm * spring * spring + crown + ripple;
   if (cup_mm > 0) {
-    const CupGeometry g = cup_geometry(*this);
-    const double dx = std::min(0.0, x - g.xc) / g.ax, dy = (y - g.yc) / g.by;
-    const double u = std::sqrt(dx * dx + dy * dy);
+    const double u = cup_radius(*this, x, y).u;
     const double rise = std::max(0.0, (u - kCupStart) / (1 - kCupStart));
     const double fade = 0.5 * (1 - std::tanh((xi - kCupFadeCentre) / kCupFadeWidth));
     h += cup_mm * fade * rise * rise * rise;
@@ -345,17 +361,14 @@ Eigen::Vector2d SampleShape::top_gradient(double x, double y) const {
                          (-2 * eta / (kCrownWidth * kCrownWidth));
   Eigen::Vector2d g = Eigen::Vector2d(d_heel + d_spring + d_ripple, d_crown) / length;
   if (cup_mm > 0) {
-    const CupGeometry c = cup_geometry(*this);
-    const double dx = std::min(0.0, x - c.xc) / c.ax, dy = (y - c.yc) / c.by;
-    const double radius = std::sqrt(dx * dx + dy * dy);  // the ellipse's normalised radius
+    const CupRadius c = cup_radius(*this, x, y);
     const double tf = std::tanh((xi - kCupFadeCentre) / kCupFadeWidth);
     const double fade = 0.5 * (1 - tf);
     const double d_fade = -0.5 * (1 - tf * tf) / (kCupFadeWidth * length);
-    if (radius > kCupStart) {
-      const double rise = (radius - kCupStart) / (1 - kCupStart);
-      const double d_rise = 3 * rise * rise / (1 - kCupStart);  // d(rise^3) / d radius
-      const Eigen::Vector2d d_radius(dx / (c.ax * radius), dy / (c.by * radius));
-      g += cup_mm * (fade * d_rise * d_radius + Eigen::Vector2d(d_fade * rise * rise * rise, 0));
+    if (c.u > kCupStart) {
+      const double rise = (c.u - kCupStart) / (1 - kCupStart);
+      const double d_rise = 3 * rise * rise / (1 - kCupStart);  // d(rise^3) / du
+      g += cup_mm * (fade * d_rise * c.du + Eigen::Vector2d(d_fade * rise * rise * rise, 0));
     }
   }
   if (arch_mm > 0) {

@@ -89,9 +89,10 @@ ProgramSet write_krl(const ProgramPlan& plan, const kinematics::Robot& robot,
       "poses: E6POS in " + base + " = the sole (part) frame, mm and deg (A,B,C: Z-Y'-X'')",
       "enter before running: " + base + "=" + frame_aggregate(cell.T_base_part),
       "tool: " + tool_label(options) + ", set by this program from its .dat: $TOOL=" + tool +
-          "=" + frame_aggregate(cell.T_flange_tcp) + " (TCP in the flange frame), $LOAD=" +
-          kToolLoad + " (mass " + fixed(options.tool_mass_kg, 3) +
-          " kg, centre of mass in the flange frame); no TOOL_DATA[n] or LOAD_DATA[n] is changed",
+          " (TCP in the flange frame)",
+      tool + "=" + frame_aggregate(cell.T_flange_tcp),
+      std::string("$LOAD=") + kToolLoad + " (mass " + fixed(options.tool_mass_kg, 3) +
+          " kg, centre of mass in the flange frame); no numbered TOOL_DATA or LOAD_DATA is changed",
       "XPn is trajectory.csv row n; S and T are solepath's IK branch",
       "speed $VEL.CP (m/s) = chord / time step of each row; $APO.CDIS = " +
           fixed(options.blend_mm, kMmDecimals) + " mm",

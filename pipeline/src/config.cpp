@@ -465,7 +465,10 @@ class Validator {
     try {
       options.validate();
     } catch (const options::FieldError& e) {
-      throw ConfigError(e.qualified() ? std::string(e.what()) : prefix + e.what());
+      // A nested mapping's error (export.flow_output.min) comes whole, with no problem of its own.
+      std::string message = e.what();
+      while (!message.empty() && message.back() == ' ') message.pop_back();
+      throw ConfigError(e.qualified() ? message : prefix + message);
     } catch (const std::invalid_argument& e) {
       throw ConfigError(prefix + e.what());
     }

@@ -409,7 +409,7 @@ TEST(ExportSafety, ToolBodyLeaningIntoTheSoleIsRefusedAtTheAngleGeometryPredicts
   for (double lean : {threshold + 2, 50.0}) {
     const SafetyReport r = check(from_poses(robot, cell, leaning_on_the_plate(lean)), robot, cell,
                                  options, &plate);
-    EXPECT_TRUE(has_problem(r, "row 0 (approach): the tool body (radius 15 mm) meets the sole mesh"))
+    EXPECT_TRUE(has_problem(r, "row 0 (approach): the tool body (cylinder 1, radius 15 mm) meets the sole mesh"))
         << "lean " << lean << listed(r);
   }
   // No nozzle, tool square to the plate: the body's end face rests on it, touching, not cutting.

@@ -612,7 +612,7 @@ void check_fanuc(const Case& c, const std::vector<ProgramSet>& sets) {
     const FanucPosition& position = program.positions.at(index);
     EXPECT_FALSE(position.joint);
     EXPECT_EQ(position.uf, 1);
-    EXPECT_EQ(position.ut, 1);
+    EXPECT_EQ(position.ut, ExportOptions{}.fanuc_utool);  // the tool the program writes into UTOOL[n]
     expect_pose(part_pose(c, i), position.p, position.R, "Fanuc P[" + std::to_string(index) + "]");
     // Turn numbers floor((angle + 180) / 360) of J1, J4, J6 close the CONFIG string.
     auto turn = [](double q) { return static_cast<int>(std::floor((q + kPi) / (2 * kPi))); };
@@ -1248,7 +1248,7 @@ TEST(ProgramTool, EveryProgramSetsThePlannedToolAndPayloadFromItsOwnNumbers) {
   EXPECT_DOUBLE_EQ(to_number(m[4]), 85);
   EXPECT_NE(src.find("\n$TOOL=TGUN\r"), std::string::npos);
   EXPECT_NE(src.find("\n$LOAD=LGUN\r"), std::string::npos);
-  EXPECT_EQ(src.find("TOOL_DATA["), std::string::npos) << "no numbered tool is selected";
+  EXPECT_EQ(src.find("=TOOL_DATA["), std::string::npos) << "no numbered tool is selected";
   EXPECT_NE(src.find("tool: angled_gun_45 (tool.preset), set by this program"), std::string::npos);
 
   // RAPID: PERS tooldata tGun := [robhold, [trans, rot], [mass, cog, ...]].

@@ -90,7 +90,7 @@ TEST(ExportSafetyRun, AWideGunBodyOnTheCrownedSoleIsRefusedAndForceWritesItWithW
   const PaperRun refused = run_paper("wide_body", wide);
   EXPECT_EQ(refused.cli.code, 4);
   const std::string line = last_line(refused.cli.err);
-  EXPECT_NE(line.find("tool body (radius 40 mm) meets the sole mesh"), std::string::npos) << line;
+  EXPECT_NE(line.find("tool body (cylinder 1, radius 40 mm) meets the sole mesh"), std::string::npos) << line;
   EXPECT_EQ(program_count(refused.out), 0);
 
   const PaperRun forced = run_paper("wide_body_forced", wide + "--set export.force=true");
