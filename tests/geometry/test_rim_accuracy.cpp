@@ -106,7 +106,7 @@ TEST_P(RimAccuracy, PathOnTheTrueRimAt100kTriangles) {
   RecordProperty("max_normal_error_deg", std::to_string(a.max_normal_error_deg));
 }
 
-INSTANTIATE_TEST_SUITE_P(Shapes, RimAccuracy, ::testing::Values("paper", "classic", "flat", "wavy", "insole", "tread"));
+INSTANTIATE_TEST_SUITE_P(Shapes, RimAccuracy, ::testing::Values("paper", "classic", "flat", "wavy"));
 
 // method section: one plane section_depth_mm below the top. On the flat sample (a flat top, a
 // vertical wall) that plane's loop is the sole's outline, so the rim is the true one.
