@@ -2,7 +2,7 @@ MODULE classic_sole
   ! solepath 0.1.0: glue bead along the sole rim, ABB RAPID (IRC5)
   ! input: classic_sole.stl
   ! input sha256: aaf68b98ad945faab586453abc21ac68dc27834752645b7afbae772836c35922
-  ! config hash: eea1ba181a6db442d2a2460d080cb9049233a1903b547c486954e8bb2ae517f4
+  ! config hash: 5c4fd35fd0c73d747a16491cb08e046bb21b58a8dda0cad32afc3f5b90301168
   ! robot: paper2014 (no vendor, parameters unverified)
   ! tool, TCP in the flange frame: X 0.000 Y 0.000 Z 0.000 mm, A 0.0000 B 0.0000 C 0.0000 deg
   ! work object, sole (part) frame in the robot base frame: X 300.000 Y 0.000 Z 220.993 mm, A 90.0000 B 0.0000 C 0.0000 deg
@@ -10,10 +10,11 @@ MODULE classic_sole
   ! poses: robtargets in wobjdata wSole (the sole frame; uframe = the work object above,
   ! relative to world, assumed to be the robot base), tool tGun; mm, quaternion w,x,y,z
   ! pN is trajectory.csv row N; confdata is solepath's IK branch, checked (ConfL\On)
-  ! tGun's load [1 kg at z 1 mm] is a placeholder: set the gun's mass and centre of gravity
+  ! tool: paper_gun (tool.preset), set by this module: PERS tooldata tGun (TCP in the
+  ! flange frame tool0, load 1.000 kg with its centre of gravity in tool0, no inertia); no other tool is changed
   ! speeds: one speeddata per row = chord / time step (mm/s); zBlend = 1.000 mm
   ! gun: EIO signal do1 (export.glue_output = 1; rename in AliasIO for your cell), on 0.000 mm before p17, off 0.000 mm before p169 (TriggIO)
-  LOCAL PERS tooldata tGun := [TRUE,[[0.000,0.000,0.000],[1.00000000,0.00000000,0.00000000,0.00000000]],[1,[0,0,1],[1,0,0,0],0,0,0]];
+  LOCAL PERS tooldata tGun := [TRUE,[[0.000,0.000,0.000],[1.00000000,0.00000000,0.00000000,0.00000000]],[1.000,[0.000,0.000,-97.500],[1,0,0,0],0,0,0]];
   LOCAL PERS wobjdata wSole := [FALSE,TRUE,"",[[300.000,0.000,220.993],[0.70710678,0.00000000,0.00000000,0.70710678]],[[0,0,0],[1,0,0,0]]];
   LOCAL CONST zonedata zBlend := [FALSE,1.000,1.500,1.500,0.1500,1.500,0.1500];
   LOCAL CONST jointtarget jStart := [[-13.3077,-28.9398,59.9437,-5.8169,55.5618,79.9536],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];

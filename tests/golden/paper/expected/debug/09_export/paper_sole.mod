@@ -2,7 +2,7 @@ MODULE paper_sole
   ! solepath 0.1.0: glue bead along the sole rim, ABB RAPID (IRC5)
   ! input: paper_sole.stl
   ! input sha256: f29767e35fc10b4b13eb79c7507e57a28f7dabddce2b755f425b58db24df2bbb
-  ! config hash: 945f9165fba61095d896763515b88aa14cc041d0bc9a35636bbacfd43ef29d7d
+  ! config hash: e98b8d241b130ec7670c3d71af1076604366881761da8e7cde5dd953a19fedbd
   ! robot: paper2014 (no vendor, parameters unverified)
   ! tool, TCP in the flange frame: X 0.000 Y 0.000 Z 0.000 mm, A 0.0000 B 0.0000 C 0.0000 deg
   ! work object, sole (part) frame in the robot base frame: X 300.000 Y 0.000 Z 220.993 mm, A 90.0000 B 0.0000 C 0.0000 deg
@@ -10,10 +10,11 @@ MODULE paper_sole
   ! poses: robtargets in wobjdata wSole (the sole frame; uframe = the work object above,
   ! relative to world, assumed to be the robot base), tool tGun; mm, quaternion w,x,y,z
   ! pN is trajectory.csv row N; confdata is solepath's IK branch, checked (ConfL\On)
-  ! tGun's load [1 kg at z 1 mm] is a placeholder: set the gun's mass and centre of gravity
+  ! tool: paper_gun (tool.preset), set by this module: PERS tooldata tGun (TCP in the
+  ! flange frame tool0, load 1.000 kg with its centre of gravity in tool0, no inertia); no other tool is changed
   ! speeds: one speeddata per row = chord / time step (mm/s); zBlend = 1.000 mm
   ! gun: EIO signal do1 (export.glue_output = 1; rename in AliasIO for your cell), on 0.000 mm before p17, off 0.000 mm before p163 (TriggIO)
-  LOCAL PERS tooldata tGun := [TRUE,[[0.000,0.000,0.000],[1.00000000,0.00000000,0.00000000,0.00000000]],[1,[0,0,1],[1,0,0,0],0,0,0]];
+  LOCAL PERS tooldata tGun := [TRUE,[[0.000,0.000,0.000],[1.00000000,0.00000000,0.00000000,0.00000000]],[1.000,[0.000,0.000,-97.500],[1,0,0,0],0,0,0]];
   LOCAL PERS wobjdata wSole := [FALSE,TRUE,"",[[300.000,0.000,220.993],[0.70710678,0.00000000,0.00000000,0.70710678]],[[0,0,0],[1,0,0,0]]];
   LOCAL CONST zonedata zBlend := [FALSE,1.000,1.500,1.500,0.1500,1.500,0.1500];
   LOCAL CONST jointtarget jStart := [[-15.7955,-27.3723,59.1261,0.1056,55.7523,74.1595],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
