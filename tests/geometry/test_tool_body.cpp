@@ -6,6 +6,8 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <stdexcept>
+#include <vector>
 
 namespace solepath::geometry {
 namespace {
@@ -41,6 +43,44 @@ TEST(ToolBody, CutsAFlatTopExactlyWhereTheTiltedEndDipsIntoIt) {
   }
   // Square to the top with the end resting 0.05 mm above it: clear.
   EXPECT_EQ(body_cut(caster, tcp, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(), {r, 0.05, far}, false), -1);
+}
+
+// A cylinder of the body off the tool axis (an angled gun's rear part), given in the TCP frame:
+// with the tool square to the top (TCP z pointing down into it) a horizontal cylinder whose axis
+// runs `a` above the top meets it exactly when its radius exceeds a, whatever the spin about the
+// tool axis; gun_body puts the shorthand's cylinder first, then the further ones as given.
+TEST(ToolBody, ACylinderOffTheToolAxisIsPlacedWithThePosesWholeFrame) {
+  constexpr double height = 12, a = 20;
+  RayCaster caster(std::make_shared<const TriMesh>(test::disk_prism(400, height, 64)));
+  for (const double spin : {0.0, 1.1, 2.5}) {
+    Eigen::Isometry3d T_mesh_tcp = Eigen::Isometry3d::Identity();
+    T_mesh_tcp.linear() = (Eigen::AngleAxisd(spin, Eigen::Vector3d::UnitZ()) *
+                           Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()))
+                              .toRotationMatrix();
+    T_mesh_tcp.translation() = Eigen::Vector3d(0, 0, height);
+    for (const double radius : {a - 0.5, a + 0.5}) {
+      const GunCylinder side{Eigen::Vector3d(0, 0, -a), Eigen::Vector3d(60, 0, -a), radius};
+      const double depth = body_cut(caster, T_mesh_tcp, side, kContactToleranceMm, false);
+      if (radius < a) {
+        EXPECT_EQ(depth, -1) << "spin " << spin;
+      } else {
+        EXPECT_GE(depth, 0) << "spin " << spin;
+        EXPECT_LE(depth, 0.5 + 1e-9) << "the cut is at the top, a - r below the cylinder's axis";
+      }
+    }
+    // The same cylinder tilted up away from the top by its own radius never reaches it.
+    const GunCylinder raised{Eigen::Vector3d(0, 0, -a), Eigen::Vector3d(60, 0, -a - 40), a - 1};
+    EXPECT_EQ(body_cut(caster, T_mesh_tcp, raised, 0, false), -1) << "spin " << spin;
+  }
+  const std::vector<GunCylinder> body = gun_body(15, 80, 10, {0, 0, -90, 70, 0, -160, 20});
+  ASSERT_EQ(body.size(), 2u);
+  EXPECT_EQ(body[0].from_mm, Eigen::Vector3d(0, 0, -10));
+  EXPECT_EQ(body[0].to_mm, Eigen::Vector3d(0, 0, -90));
+  EXPECT_EQ(body[1].to_mm, Eigen::Vector3d(70, 0, -160));
+  EXPECT_EQ(body[1].radius_mm, 20);
+  EXPECT_TRUE(gun_body(0, 80, 10, {}).empty()) << "radius 0: no first cylinder";
+  EXPECT_THROW(gun_body(15, 80, 10, {1, 2, 3}), std::invalid_argument);
+  EXPECT_THROW(gun_body(15, 80, 10, {0, 0, -90, 0, 0, -90, 20}), std::invalid_argument);
 }
 
 }  // namespace
