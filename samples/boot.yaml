@@ -28,6 +28,7 @@ cell:
   # does (the wrist nears its singularity or a joint its limit). 300 is the middle.
   table_z_mm: 300
 tool:
-  body_radius_mm: 15    # the default gun (docs/safety.md), checked against the boot before export
-  body_length_mm: 150
-  nozzle_length_mm: 10
+  # The arm's default gun (docs/tools.md): TCP 150 mm out along the flange axis, its 30 mm body
+  # from the nozzle's back to the flange, checked against the boot before export. With it the
+  # table height above was tuned for no TCP at all; see the branch report of issue 16.
+  preset: straight_gun_150
