@@ -139,5 +139,27 @@ TEST(ExportSafetyRun, InvalidSafetyKeysAreConfigErrorsNamingTheKey) {
   }
 }
 
+// A slowdown without export.flow_output is a warning naming where, how slow and which joint; with
+// it the programs lower the flow instead and no warning is given. 300 mm/s on the paper sole
+// makes joint 4's acceleration bind (the run-up steepened so the loop can hold the speed).
+TEST(ExportSafetyRun, ASlowdownIsAWarningUnlessTheFlowOutputFollowsTheSpeed) {
+  const std::string fast = "--set trajectory.sample_time_s=0 --set trajectory.speed_mm_s=300 --set trajectory.ramp_accel_mm_s2=500 ";
+  const PaperRun plain = run_paper("slowdown_warning", fast);
+  ASSERT_EQ(plain.cli.code, 0) << plain.cli.err;
+  const Json& slowdowns = plain.report.at("trajectory").at("slowdowns");
+  ASSERT_FALSE(slowdowns.empty()) << "the case needs a slowdown";
+  const Json& warnings = plain.report.at("safety").at("warnings");
+  ASSERT_EQ(warnings.size(), slowdowns.size());
+  const std::string first = warnings.at(0).get<std::string>();
+  EXPECT_NE(first.find("joint " + std::to_string(slowdowns.at(0).at("joint").get<int>())), std::string::npos) << first;
+  EXPECT_NE(first.find("export.flow_output"), std::string::npos) << first;
+
+  const PaperRun flow = run_paper("slowdown_flow", fast + "--set 'export.flow_output={index: 1, at_target: 0.8, min: 0.1}'");
+  ASSERT_EQ(flow.cli.code, 0) << flow.cli.err;
+  EXPECT_TRUE(flow.report.at("safety").at("warnings").empty());
+  const std::string src = read_file(flow.out / "programs" / "paper_sole.src");
+  EXPECT_NE(src.find("DO $ANOUT[1]="), std::string::npos);
+}
+
 }  // namespace
 }  // namespace solepath::test
