@@ -99,6 +99,72 @@ void BM_PlanTrajectoryPaperCase(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanTrajectoryPaperCase)->Unit(benchmark::kMillisecond);
 
+// Today's timing beside the one it replaced (the same law over the chords between the rows,
+// TimingBasis::chords): what measuring the real path costs, and the TCP speed either gives.
+void plan_with(benchmark::State& state, const JointPath& path, const Robot& robot, const Cell& cell,
+               const TrajectoryOptions& options, TimingBasis basis) {
+  Trajectory tr;
+  for (auto _ : state) {
+    tr = solepath::kinematics::detail::plan_trajectory(path, robot, cell, options, basis);
+    benchmark::DoNotOptimize(tr);
+  }
+  state.counters["v_min_mm_s"] = tr.tcp_speed_min_mm_s;
+  state.counters["v_max_mm_s"] = tr.tcp_speed_max_mm_s;
+  state.counters["even_share"] = tr.even_speed_share;
+}
+
+void BM_PlanTrajectoryPaperCaseOverChords(benchmark::State& state) {
+  const Robot robot = paper_robot();
+  plan_with(state, paper_case(robot), robot, Cell{}, paper_timing(), TimingBasis::chords);
+}
+BENCHMARK(BM_PlanTrajectoryPaperCaseOverChords)->Unit(benchmark::kMillisecond);
+
+void BM_PlanTrajectoryPaperCaseAlongRealPath(benchmark::State& state) {
+  const Robot robot = paper_robot();
+  plan_with(state, paper_case(robot), robot, Cell{}, paper_timing(), TimingBasis::real_path);
+}
+BENCHMARK(BM_PlanTrajectoryPaperCaseAlongRealPath)->Unit(benchmark::kMillisecond);
+
+// The paper case with a 150 mm gun (TCP along the flange's z) whose axis leans 30 deg sideways
+// within 8 mm and back, twice round the loop: the wrist turns fast between rows there.
+JointPath leaning_case(const Robot& robot, const Cell& cell) {
+  const JointPath flat = paper_case(robot);
+  std::vector<Eigen::Isometry3d> poses;
+  const int n = int(flat.T_base_tcp.size());
+  for (int i = 0; i < n; ++i) {
+    Eigen::Isometry3d T = flat.T_base_tcp[i];
+    const int k = i % (n / 2);  // two leans, 4 mm apart points: 0 -> 30 deg over points 10..12
+    const double f = k < 10 ? 0 : k < 12 ? (k - 9) / 3.0 : k < 16 ? 1 : k < 19 ? (19 - k) / 3.0 : 0;
+    const Eigen::Vector3d tangent =
+        (flat.T_base_tcp[(i + 1) % n].translation() - T.translation()).normalized();
+    T.linear() = Eigen::AngleAxisd(f * std::numbers::pi / 6, tangent) * T.linear();
+    poses.push_back(T);
+  }
+  IkOptions ik;
+  ik.max_step_deg = 30;
+  return solve_ik(poses, robot, cell, ik);
+}
+
+Cell gun_cell() {
+  Cell cell;
+  cell.T_flange_tcp.translation() = Eigen::Vector3d(0, 0, 150);
+  return cell;
+}
+
+void BM_PlanTrajectoryLeaningGunOverChords(benchmark::State& state) {
+  const Robot robot = paper_robot();
+  plan_with(state, leaning_case(robot, gun_cell()), robot, gun_cell(), TrajectoryOptions{},
+            TimingBasis::chords);
+}
+BENCHMARK(BM_PlanTrajectoryLeaningGunOverChords)->Unit(benchmark::kMillisecond);
+
+void BM_PlanTrajectoryLeaningGunAlongRealPath(benchmark::State& state) {
+  const Robot robot = paper_robot();
+  plan_with(state, leaning_case(robot, gun_cell()), robot, gun_cell(), TrajectoryOptions{},
+            TimingBasis::real_path);
+}
+BENCHMARK(BM_PlanTrajectoryLeaningGunAlongRealPath)->Unit(benchmark::kMillisecond);
+
 void BM_SimulatePaperCase1kHz(benchmark::State& state) {
   const Robot robot = paper_robot();
   const Trajectory tr = plan_trajectory(paper_case(robot), robot, Cell{}, paper_timing());

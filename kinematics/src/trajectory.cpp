@@ -1,23 +1,28 @@
-// Stage `trajectory`: time stamps for constant TCP speed round the closed loop, a smooth start
-// from rest and stop, lead-in and lead-out along the tool axis, and local slow-down where a joint
-// limit binds.
+// Stage `trajectory`: time stamps for constant TCP speed along the TCP's real path round the
+// closed loop, a smooth start from rest and stop, lead-in and lead-out along the tool axis, and
+// local slow-down where a joint limit binds.
 //
 // How it is built (the header of plan_trajectory lists the rows):
 //  1. rows: the loop unrolled over its closing turn (a joint that turns a whole turn round the loop,
 //     e.g. J6 following the tangent, continues past 2 pi rather than jumping back), extended by a
 //     run-up before P0 and a run-out after the last process row along the loop's own points;
-//  2. geometry: per joint a C2 cubic spline Q(s) through the rows over the TCP's arc length s;
+//  2. geometry: the TCP's path, a C2 cubic spline of its position through the rows over their
+//     chord length u with the orientation of a C2 joint spline, the joints that follow it (IK on
+//     the branch), and its arc length s(u), so the joints are known as functions of s;
 //  3. time law s(t) on a grid of a few samples per row interval: the process speed capped where a
-//     joint would pass 95 % of its speed or acceleration limit, the cap made smooth (an erosion
-//     then two box filters of the same reach, which stays below the cap everywhere), and a
-//     (1 - cos) ramp from rest at either end; repeated with tighter caps where the smoothed law
-//     still breaks a limit (the blends add tangential acceleration);
-//  4. rows get q, dq = Q' v, ddq = Q'' v^2 + Q' a; interpolate_joints joins them with quintics;
+//     joint would pass 95 % of its speed or acceleration limit, each cap blended in and out at
+//     the ramp's peak tangential acceleration (the lowest of all blends, which never rises above
+//     a cap), and a (1 - cos) ramp from rest at either end; repeated with tighter caps where the
+//     law still breaks a limit (the blends add tangential acceleration);
+//  4. rows get q, dq = Q' v, ddq = Q'' v^2 + Q' a (derivatives along s); interpolate_joints
+//     joins them with quintics;
 //  5. the slow-downs are read off the law, and the result is measured on the interpolated
-//     reference (TCP speed, joint ratios, chord deviation).
-// plan_trajectory runs these phases in order: build_stroke (1), arc_lengths and JointSpline (2),
-// plan_law (3), add_timed_rows (4), find_slowdowns and the measure_* functions (5).
+//     reference (TCP speed, even share, joint ratios, chord deviation).
+// plan_trajectory runs these phases in order: build_stroke (1), chord_lengths, StrokePath and
+// make_law_grid (2), plan_law (3), add_timed_rows (4), find_slowdowns and the measure_*
+// functions (5).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -56,6 +61,8 @@ constexpr double kLimitTarget = 0.95;
 constexpr int kGridPerInterval = 4;
 // Passes of cap tightening before giving up with a warning.
 constexpr int kMaxLimitPasses = 40;
+// The TCP speed counts as even within this fraction of the target (Trajectory::even_speed_share).
+constexpr double kEvenSpeedRel = 0.05;
 // A ratio this far above 1 still counts as within the limit (rounding).
 constexpr double kRatioSlack = 1e-9;
 
@@ -119,18 +126,21 @@ void check_limits(const Robot& robot, const Joints& q, const std::string& what) 
   }
 }
 
-// ---- geometry: a C2 cubic spline per joint over arc length ----------------------------------
+// ---- geometry: C2 cubic splines over chord length ---------------------------------------------
 
-// Clamped cubic spline (end slopes from the parabola through the first and last three knots).
-class JointSpline {
+// Clamped cubic spline of D values (end slopes from the parabola through the first and last
+// three knots).
+template <std::size_t D>
+class CubicSpline {
  public:
-  JointSpline(std::vector<double> s, std::vector<Joints> q) : s_(std::move(s)), q_(std::move(q)) {
+  using Values = std::array<double, D>;
+  CubicSpline(std::vector<double> s, std::vector<Values> q) : s_(std::move(s)), q_(std::move(q)) {
     const std::size_t n = s_.size();
-    m_.assign(n, Joints{});
+    m_.assign(n, Values{});
     if (n < 2) return;
     std::vector<double> h(n - 1);
     for (std::size_t k = 0; k + 1 < n; ++k) h[k] = s_[k + 1] - s_[k];
-    for (int j = 0; j < 6; ++j) {
+    for (std::size_t j = 0; j < D; ++j) {
       auto slope = [&](std::size_t k) { return (q_[k + 1][j] - q_[k][j]) / h[k]; };
       double d_first = slope(0), d_last = slope(n - 2);
       if (n >= 3) {
@@ -162,10 +172,10 @@ class JointSpline {
   }
 
   /// Q, Q' and Q'' at s inside interval k (s_k <= s <= s_k+1).
-  void evaluate(std::size_t k, double s, Joints& q, Joints& d1, Joints& d2) const {
+  void evaluate(std::size_t k, double s, Values& q, Values& d1, Values& d2) const {
     const double h = s_[k + 1] - s_[k];
     const double u = s - s_[k], w = s_[k + 1] - s;
-    for (int j = 0; j < 6; ++j) {
+    for (std::size_t j = 0; j < D; ++j) {
       const double m0 = m_[k][j], m1 = m_[k + 1][j];
       const double c0 = q_[k][j] / h - m0 * h / 6, c1 = q_[k + 1][j] / h - m1 * h / 6;
       q[j] = m0 * w * w * w / (6 * h) + m1 * u * u * u / (6 * h) + c0 * w + c1 * u;
@@ -176,7 +186,7 @@ class JointSpline {
 
  private:
   std::vector<double> s_;
-  std::vector<Joints> q_, m_;
+  std::vector<Values> q_, m_;
 
   // Derivative at the outer end of the parabola through three knots with spacings h0, h1 and
   // chord slopes d0, d1 (at the first knot when `first`, else at the last).
@@ -186,59 +196,95 @@ class JointSpline {
   }
 };
 
+using JointSpline = CubicSpline<6>;
+using PositionSpline = CubicSpline<3>;
+
+/// The TCP's path along the stroke and the joints that follow it, over the rows' chord length u.
+/// Along the real path (TimingBasis::real_path) the TCP's position is a C2 cubic spline through
+/// the rows' positions, so between two rows it strays from their chord only by the spline's own
+/// sagitta (c^2 / (8 R) on a smooth rim, about a tenth of the chord at a right-angled corner),
+/// and its orientation is that of the joint spline's FK; the joints solve that pose, on the
+/// branch, nearest to the joint spline (which passes through every row's joints). Interpolated
+/// in joint space alone the TCP would stray by a quarter of a millimetre and more wherever the
+/// joints step by several degrees between rows (the arm's length times the step squared over
+/// 8). Over the chords (TimingBasis::chords, the bench's baseline) the joints are the joint
+/// spline.
+class StrokePath {
+ public:
+  StrokePath(const std::vector<double>& u, const std::vector<TrajectoryPoint>& rows,
+             const Robot& robot, const Cell& cell)
+      : joints_(u, joints_of(rows)), position_(u, positions_of(rows)), robot_(robot),
+        T_flange_tcp_(cell.T_flange_tcp), T_tcp_flange_(cell.T_flange_tcp.inverse()) {}
+
+  /// The joint spline at u inside interval k, with its derivatives along u.
+  void spline_joints(std::size_t k, double u, Joints& q, Joints& d1, Joints& d2) const {
+    joints_.evaluate(k, u, q, d1, d2);
+  }
+
+  /// The TCP's position on the position spline at u inside interval k, with its derivatives.
+  void tcp(std::size_t k, double u, Eigen::Vector3d& p, Eigen::Vector3d& d1,
+           Eigen::Vector3d& d2) const {
+    std::array<double, 3> x, x1, x2;
+    position_.evaluate(k, u, x, x1, x2);
+    p = {x[0], x[1], x[2]};
+    d1 = {x1[0], x1[1], x1[2]};
+    d2 = {x2[0], x2[1], x2[2]};
+  }
+
+  /// The joints that put the TCP on the position spline at u inside interval k.
+  Joints following_joints(std::size_t k, double u) const {
+    Joints near, d1, d2;
+    joints_.evaluate(k, u, near, d1, d2);
+    Eigen::Isometry3d T = forward_kinematics(robot_, near) * T_flange_tcp_;
+    Eigen::Vector3d p, p1, p2;
+    tcp(k, u, p, p1, p2);
+    T.translation() = p;
+    const detail::Step step = detail::continue_branch(
+        robot_, inverse_kinematics(robot_, T * T_tcp_flange_), near, kContinuityRad);
+    if (!step.ok) {
+      throw std::runtime_error("the TCP's path between rows " + std::to_string(k) + " and " +
+                               std::to_string(k + 1) + " of the stroke leaves the branch: " +
+                               step.why);
+    }
+    return step.q;
+  }
+
+ private:
+  JointSpline joints_;
+  PositionSpline position_;
+  const Robot& robot_;
+  Eigen::Isometry3d T_flange_tcp_, T_tcp_flange_;
+
+  static std::vector<Joints> joints_of(const std::vector<TrajectoryPoint>& rows) {
+    std::vector<Joints> q;
+    for (const TrajectoryPoint& r : rows) q.push_back(r.q);
+    return q;
+  }
+  static std::vector<std::array<double, 3>> positions_of(const std::vector<TrajectoryPoint>& rows) {
+    std::vector<std::array<double, 3>> p;
+    for (const TrajectoryPoint& r : rows) {
+      const Eigen::Vector3d x = r.T_base_tcp.translation();
+      p.push_back({x.x(), x.y(), x.z()});
+    }
+    return p;
+  }
+};
+
 // ---- the time law of the main stroke --------------------------------------------------------
 
 struct LawSample {
+  /// Arc length of the TCP along its real path (FK of the spline), from the stroke's start: the
+  /// coordinate of the time law, so that its speed is the TCP's own.
   double s = 0;
+  double u = 0;              // the spline's parameter (chord length through the rows)
   std::size_t interval = 0;  // spline interval the sample lies in
-  Joints d1{}, d2{};         // Q', Q''
-  double cap = 0;            // speed cap from the limits, before smoothing
+  Joints d1{}, d2{};         // dQ/ds, d2Q/ds2 along the real arc length
+  double cap = std::numeric_limits<double>::infinity();  // speed cap from the limits
   int cap_joint = 0;         // 0-based joint and kind of the limit that sets `cap`
   bool cap_is_accel = false;
   double extra = 1;          // tightening factor from earlier passes
   double v = 0, a = 0, t = 0;
 };
-
-// Lowest value within +-half of each sample (clipped at the ends): a sliding-window minimum
-// (the window's ends only move forward), linear in the number of samples however dense.
-std::vector<double> erode(const std::vector<LawSample>& g, const std::vector<double>& f,
-                          double half) {
-  std::vector<double> out(f.size());
-  std::deque<std::size_t> window;  // indices of increasing values
-  std::size_t next = 0;            // first sample not yet in the window
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    while (next < f.size() && g[next].s <= g[i].s + half) {
-      while (!window.empty() && f[window.back()] >= f[next]) window.pop_back();
-      window.push_back(next++);
-    }
-    while (g[window.front()].s < g[i].s - half) window.pop_front();
-    out[i] = f[window.front()];
-  }
-  return out;
-}
-
-// Mean of the piecewise linear f over [s - half, s + half] (clipped at the ends).
-std::vector<double> box(const std::vector<LawSample>& g, const std::vector<double>& f,
-                        double half) {
-  const std::size_t n = f.size();
-  std::vector<double> F(n, 0.0);  // integral from the first sample
-  for (std::size_t i = 1; i < n; ++i) F[i] = F[i - 1] + (f[i] + f[i - 1]) / 2 * (g[i].s - g[i - 1].s);
-  auto integral_to = [&](double x) {
-    if (x <= g.front().s) return 0.0;
-    if (x >= g.back().s) return F.back();
-    const auto it = std::upper_bound(g.begin(), g.end(), x,
-                                     [](double v, const LawSample& p) { return v < p.s; });
-    const std::size_t j = std::size_t(it - g.begin()) - 1;
-    const double h = g[j + 1].s - g[j].s, u = x - g[j].s;
-    return F[j] + f[j] * u + (f[j + 1] - f[j]) * u * u / (2 * h);
-  };
-  std::vector<double> out(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double a = std::max(g.front().s, g[i].s - half), b = std::min(g.back().s, g[i].s + half);
-    out[i] = b > a ? (integral_to(b) - integral_to(a)) / (b - a) : f[i];
-  }
-  return out;
-}
 
 // Position, speed and acceleration along a (1 - cos) ramp from rest to speed c over distance d
 // (T = 2 d / c): v = c (1 - cos(pi t / T)) / 2, a = c pi / (2 T) sin(pi t / T). Returns the
@@ -279,7 +325,12 @@ struct Loop {
   }
 };
 
-/// The loop's length; throws where two neighbouring process points coincide.
+/// The rim intervals of the loop, which sample_time_s times: every pose of the path is a rim
+/// point today; once the path carries intermediate poses between rim points (where the wrist
+/// turns fast), only the rim points count here, the poses between them only shape the path.
+int rim_intervals(const JointPath& path) { return int(path.q.size()); }
+
+/// The loop's length along its chords; throws where two neighbouring process points coincide.
 double loop_length(const Loop& loop) {
   double loop_mm = 0;
   for (int i = 0; i < loop.n; ++i) {
@@ -371,8 +422,9 @@ Stroke build_stroke(const Loop& loop, const Joints& q_closing, const Robot& robo
   return stroke;
 }
 
-/// Arc length of the TCP at each row, from the first; throws where two rows coincide.
-std::vector<double> arc_lengths(const std::vector<TrajectoryPoint>& rows) {
+/// Chord length of the TCP at each row, from the first (the spline's parameter); throws where
+/// two rows coincide.
+std::vector<double> chord_lengths(const std::vector<TrajectoryPoint>& rows) {
   const std::size_t K = rows.size();
   std::vector<double> s(K, 0.0);
   for (std::size_t k = 1; k < K; ++k) {
@@ -396,23 +448,31 @@ struct Law {
   double required_speed_ratio = 0, required_accel_ratio = 0;  // at constant process speed
 };
 
-/// The grid, kGridPerInterval samples per row interval and one at the end, with Q', Q'' and the
-/// speed cap of the joint limits at each sample.
-void make_law_grid(Law& law, const std::vector<double>& s, const JointSpline& spline,
-                   const Robot& robot, double speed) {
+/// The grid, kGridPerInterval samples per row interval and one at the end, each with the TCP's
+/// arc length s along its path (StrokePath), the joints' derivatives along s and the speed cap
+/// of the joint limits.
+///
+/// With s' = |p'(u)| and s'' = p'.p'' / |p'| (p the position spline, derivatives along the
+/// chord parameter u), the joints along s are
+///   dQ/ds = q' / s',   d2Q/ds2 = (q'' - q' s'' / s') / s'^2,
+/// q' and q'' central differences of the following joints (step 1e-2 of the row interval: the
+/// IK's rounding stays far below the truncation), s Simpson's rule over each grid step. Over
+/// the chords s = u and the derivatives are the joint spline's.
+void make_law_grid(Law& law, const std::vector<double>& u, const StrokePath& path,
+                   const Robot& robot, TimingBasis basis) {
   std::vector<LawSample>& g = law.g;
-  const std::size_t K = s.size();
+  const std::size_t K = u.size();
   for (std::size_t k = 0; k + 1 < K; ++k) {
     for (int m = 0; m < kGridPerInterval; ++m) {
       LawSample sample;
-      sample.s = s[k] + (s[k + 1] - s[k]) * m / kGridPerInterval;
+      sample.u = u[k] + (u[k + 1] - u[k]) * m / kGridPerInterval;
       sample.interval = k;
       g.push_back(sample);
     }
   }
   {
     LawSample last;
-    last.s = s.back();
+    last.u = u.back();
     last.interval = K - 2;
     g.push_back(last);
   }
@@ -420,46 +480,121 @@ void make_law_grid(Law& law, const std::vector<double>& s, const JointSpline& sp
   for (std::size_t k = 0; k < K; ++k) {
     law.knot_sample[k] = std::min(g.size() - 1, k * kGridPerInterval);
   }
-  for (LawSample& sample : g) {
-    Joints q;
-    spline.evaluate(sample.interval, sample.s, q, sample.d1, sample.d2);
-    sample.cap = speed;
-    for (int j = 0; j < 6; ++j) {
-      const double by_speed = kLimitTarget * robot.max_speed[j] / std::abs(sample.d1[j]);
-      const double by_accel = std::sqrt(kLimitTarget * robot.max_accel[j] / std::abs(sample.d2[j]));
-      if (by_speed < sample.cap) {
-        sample.cap = by_speed;
-        sample.cap_joint = j;
-        sample.cap_is_accel = false;
+  const bool chords = basis == TimingBasis::chords;
+  auto rate_at = [&](std::size_t k, double at) {
+    Eigen::Vector3d p, p1, p2;
+    path.tcp(k, at, p, p1, p2);
+    return p1.norm();
+  };
+  double previous_rate = 0;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    LawSample& x = g[i];
+    Joints q1, q2;
+    double rate = 1, rate_change = 0;
+    if (chords) {
+      Joints q;
+      path.spline_joints(x.interval, x.u, q, q1, q2);
+    } else {
+      const double h = 1e-2 * (u[x.interval + 1] - u[x.interval]);
+      const Joints before = path.following_joints(x.interval, x.u - h);
+      const Joints here = path.following_joints(x.interval, x.u);
+      const Joints after = path.following_joints(x.interval, x.u + h);
+      for (int j = 0; j < 6; ++j) {
+        q1[j] = (after[j] - before[j]) / (2 * h);
+        q2[j] = (after[j] - 2 * here[j] + before[j]) / (h * h);
       }
-      if (by_accel < sample.cap) {
-        sample.cap = by_accel;
-        sample.cap_joint = j;
-        sample.cap_is_accel = true;
+      Eigen::Vector3d p, p1, p2;
+      path.tcp(x.interval, x.u, p, p1, p2);
+      rate = p1.norm();
+      // The TCP standing still (turning on the spot) has no speed to keep.
+      if (!(rate > 1e-6)) {
+        throw std::runtime_error("the TCP stands still between rows " +
+                                 std::to_string(x.interval) + " and " +
+                                 std::to_string(x.interval + 1) + " of the stroke");
+      }
+      rate_change = p1.dot(p2) / rate;
+    }
+    if (i > 0) {
+      const LawSample& w = g[i - 1];
+      const double mid = chords ? 1 : rate_at(w.interval, (w.u + x.u) / 2);
+      x.s = w.s + (x.u - w.u) / 6 * (previous_rate + 4 * mid + rate);
+    }
+    previous_rate = rate;
+    for (int j = 0; j < 6; ++j) {
+      x.d1[j] = q1[j] / rate;
+      x.d2[j] = (q2[j] - q1[j] * rate_change / rate) / (rate * rate);
+    }
+    for (int j = 0; j < 6; ++j) {
+      const double by_speed = kLimitTarget * robot.max_speed[j] / std::abs(x.d1[j]);
+      const double by_accel = std::sqrt(kLimitTarget * robot.max_accel[j] / std::abs(x.d2[j]));
+      if (by_speed < x.cap) {
+        x.cap = by_speed;
+        x.cap_joint = j;
+        x.cap_is_accel = false;
+      }
+      if (by_accel < x.cap) {
+        x.cap = by_accel;
+        x.cap_joint = j;
+        x.cap_is_accel = true;
       }
     }
   }
 }
 
-/// One pass of the law: the caps (with the tightening so far) smoothed, the ramps at the lowest
-/// cap near either end, and t, v and a at every sample.
-void time_law_pass(Law& law, double speed, double s_start, double s_end, double reach) {
+/// The speed allowed along the grid: `speed`, lowered to each sample's cap with a blend in and
+/// out whose peak tangential acceleration is `accel`. A blend from speed V down to a cap c and
+/// back is v^2 = c^2 + (V^2 - c^2) (1 - cos(pi x)) / 2, x = |s - s_cap| / d, over a half width
+/// d = pi (V^2 - c^2) / (4 accel): then v dv/ds peaks at accel, so a shallow dip is short and a
+/// deep one long. The envelope is the lowest of all blends, never above a cap at its sample.
+std::vector<double> slowdown_envelope(const std::vector<LawSample>& g,
+                                      const std::vector<double>& cap, double speed,
+                                      double accel) {
+  const std::size_t N = g.size();
+  const double V2 = speed * speed;
+  std::vector<double> v2(N, V2);
+  for (std::size_t i = 0; i < N; ++i) {
+    if (!(cap[i] < speed)) continue;
+    const double c2 = cap[i] * cap[i];
+    const double half = kPi * (V2 - c2) / (4 * accel);
+    auto blend = [&](std::size_t j) {
+      const double x = std::abs(g[j].s - g[i].s) / half;
+      if (x >= 1) return false;
+      v2[j] = std::min(v2[j], c2 + (V2 - c2) * (1 - std::cos(kPi * x)) / 2);
+      return true;
+    };
+    for (std::size_t j = i; blend(j) && j > 0;) --j;
+    for (std::size_t j = i + 1; j < N && blend(j); ++j) {
+    }
+  }
+  std::vector<double> v(N);
+  for (std::size_t i = 0; i < N; ++i) v[i] = std::sqrt(v2[i]);
+  return v;
+}
+
+/// One pass of the law: the caps (with the tightening so far) as an envelope of blends, the
+/// ramps at the lowest speed of the envelope over either of them, and t, v and a at every
+/// sample.
+void time_law_pass(Law& law, double speed, double s_start, double s_end, double accel) {
   std::vector<LawSample>& g = law.g;
   const double L = g.back().s;
   std::vector<double> cap(g.size());
   for (std::size_t i = 0; i < g.size(); ++i) cap[i] = std::min(speed, g[i].cap) * g[i].extra;
-  // The ramps run at one speed each: the lowest cap from the stroke's end to two reaches past
-  // the ramp, which keeps the smoothed law flat over the whole ramp.
+  // The ramps run at one speed each, the lowest the envelope leaves over them. Capping the
+  // ramps' samples there and making the envelope again keeps it flat over the ramps and blends
+  // it from there into the loop (the second round changes those speeds no further).
   double c_up = speed, c_down = speed;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    if (g[i].s <= s_start + 3 * reach) c_up = std::min(c_up, cap[i]);
-    if (g[i].s >= s_end - 3 * reach) c_down = std::min(c_down, cap[i]);
+  std::vector<double> v;
+  for (int round = 0; round < 2; ++round) {
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      if (g[i].s <= s_start) cap[i] = std::min(cap[i], c_up);
+      if (g[i].s >= s_end) cap[i] = std::min(cap[i], c_down);
+    }
+    v = slowdown_envelope(g, cap, speed, accel);
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      if (g[i].s <= s_start) c_up = std::min(c_up, v[i]);
+      if (g[i].s >= s_end) c_down = std::min(c_down, v[i]);
+    }
   }
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    if (g[i].s <= s_start + 2 * reach) cap[i] = std::min(cap[i], c_up);
-    if (g[i].s >= s_end - 2 * reach) cap[i] = std::min(cap[i], c_down);
-  }
-  std::vector<double> v = box(g, box(g, erode(g, cap, reach), reach / 2), reach / 2);
   // Ramps: (1 - cos) from rest to c_up over [0, s_start] and back to rest over [s_end, L].
   const double T_up = 2 * s_start / c_up, T_down = 2 * (L - s_end) / c_down;
   law.ramp_up_s = T_up;
@@ -522,16 +657,12 @@ bool check_and_tighten(Law& law, const Robot& robot, double speed, double s_star
   return within;
 }
 
-/// The time law of the stroke: passes of time_law_pass and check_and_tighten until the limits
+/// The time law on the grid: passes of time_law_pass and check_and_tighten until the limits
 /// hold (a warning when kMaxLimitPasses do not get there).
-Law plan_law(const std::vector<double>& s, const JointSpline& spline, const Robot& robot,
-             double speed, double s_start, double s_end, double ramp_wanted,
-             std::vector<std::string>& warnings) {
-  Law law;
-  make_law_grid(law, s, spline, robot, speed);
-  const double reach = ramp_wanted / 2;  // how far a slow-down blends out on either side
+void plan_law(Law& law, const Robot& robot, double speed, double s_start, double s_end,
+              double accel, std::vector<std::string>& warnings) {
   for (int pass = 0;; ++pass) {
-    time_law_pass(law, speed, s_start, s_end, reach);
+    time_law_pass(law, speed, s_start, s_end, accel);
     if (check_and_tighten(law, robot, speed, s_start, s_end)) break;
     if (pass + 1 == kMaxLimitPasses) {
       warnings.push_back("the slow-down did not bring every joint within its limits in " +
@@ -539,7 +670,6 @@ Law plan_law(const std::vector<double>& s, const JointSpline& spline, const Robo
       break;
     }
   }
-  return law;
 }
 
 // ---- rows with times and derivatives ----------------------------------------------------------
@@ -660,28 +790,40 @@ Eigen::Vector3d reference_tcp(const Trajectory& trajectory, const Robot& robot, 
 }
 
 /// TCP speed at 1 kHz over the process segment (rows first_row to last_row): its mean, slowest
-/// and fastest interval.
+/// and fastest interval, and the share of the path's length run within kEvenSpeedRel of the
+/// target outside the slow-downs (whose blends count as uneven even where they are shallow).
 void measure_tcp_speed(Trajectory& out, const Robot& robot, const Cell& cell,
                        std::size_t first_row, std::size_t last_row) {
   const double t_a = out.points[first_row].t, t_b = out.points[last_row].t;
   const int samples = std::max(1, int(std::ceil((t_b - t_a) / kSampleS - 1e-9)));
   Eigen::Vector3d previous = reference_tcp(out, robot, cell, t_a);
-  double length = 0, slowest = std::numeric_limits<double>::infinity(), fastest = 0;
+  double length = 0, even = 0, slowest = std::numeric_limits<double>::infinity(), fastest = 0;
+  auto in_slowdown = [&](double from_mm, double to_mm) {
+    for (const SlowDown& sd : out.slowdowns)
+      if (to_mm > sd.from_mm && from_mm < sd.to_mm) return true;
+    return false;
+  };
   for (int k = 1; k <= samples; ++k) {
     const double ta = t_a + (k - 1) * kSampleS;
     const double tb = std::min(t_b, t_a + k * kSampleS);
     const Eigen::Vector3d p = reference_tcp(out, robot, cell, tb);
     const double d = (p - previous).norm();
-    length += d;
     if (tb > ta) {
-      slowest = std::min(slowest, d / (tb - ta));
-      fastest = std::max(fastest, d / (tb - ta));
+      const double v = d / (tb - ta);
+      slowest = std::min(slowest, v);
+      fastest = std::max(fastest, v);
+      if (std::abs(v - out.target_speed_mm_s) <= kEvenSpeedRel * out.target_speed_mm_s &&
+          !in_slowdown(length, length + d)) {
+        even += d;
+      }
     }
+    length += d;
     previous = p;
   }
   out.tcp_speed_mm_s = out.duration_s > 0 ? length / out.duration_s : 0;
   out.tcp_speed_min_mm_s = std::isfinite(slowest) ? slowest : 0;
   out.tcp_speed_max_mm_s = fastest;
+  out.even_speed_share = length > 0 ? even / length : 0;
 }
 
 /// Joint speed and acceleration ratios over the whole motion, at 1 kHz and at the rows.
@@ -775,6 +917,11 @@ JointReference interpolate_joints(const Trajectory& trajectory, double t) noexce
 
 Trajectory plan_trajectory(const JointPath& path, const Robot& robot, const Cell& cell,
                            const TrajectoryOptions& options) {
+  return detail::plan_trajectory(path, robot, cell, options, TimingBasis::real_path);
+}
+
+Trajectory detail::plan_trajectory(const JointPath& path, const Robot& robot, const Cell& cell,
+                                   const TrajectoryOptions& options, TimingBasis basis) {
   options.validate();
   robot.validate();
   const int n = int(path.q.size());
@@ -791,31 +938,47 @@ Trajectory plan_trajectory(const JointPath& path, const Robot& robot, const Cell
     throw std::runtime_error("overlap_mm = " + number(options.overlap_mm) +
                              " is not shorter than the loop (" + number(loop_mm) + " mm)");
   }
-  const double speed =
-      options.sample_time_s > 0 ? loop_mm / (n * options.sample_time_s) : options.speed_mm_s;
-  const double ramp_wanted = kPi * speed * speed / (4 * options.ramp_accel_mm_s2);
-  if (ramp_wanted >= loop_mm) {
-    throw std::runtime_error("the run-up from rest to " + number(speed) + " mm/s at " +
-                             number(options.ramp_accel_mm_s2) + " mm/s^2 needs " +
-                             number(ramp_wanted) + " mm, not shorter than the loop (" +
-                             number(loop_mm) + " mm); raise trajectory.ramp_accel_mm_s2");
+  // The run-up's length follows from the speed, and with sample_time_s the speed from the real
+  // path's length, known once the stroke is built: a first guess from the chords, the stroke
+  // built again longer when the real speed needs a longer run-up.
+  const int intervals = rim_intervals(path);
+  double speed =
+      options.sample_time_s > 0 ? loop_mm / (intervals * options.sample_time_s) : options.speed_mm_s;
+  double ramp_wanted = kPi * speed * speed / (4 * options.ramp_accel_mm_s2);
+  const Joints q_closing = closing_joints(loop, robot, cell);
+  Stroke stroke;
+  Law law;
+  double s_start = 0, s_end = 0;
+  for (int attempt = 0;; ++attempt) {
+    if (ramp_wanted >= loop_mm) {
+      throw std::runtime_error("the run-up from rest to " + number(speed) + " mm/s at " +
+                               number(options.ramp_accel_mm_s2) + " mm/s^2 needs " +
+                               number(ramp_wanted) + " mm, not shorter than the loop (" +
+                               number(loop_mm) + " mm); raise trajectory.ramp_accel_mm_s2");
+    }
+    stroke = build_stroke(loop, q_closing, robot, cell, options, ramp_wanted);
+    // Geometry: the TCP's path over the stroke's chord length u, and its arc length along it.
+    const std::vector<double> u = chord_lengths(stroke.rows);
+    law = Law{};
+    make_law_grid(law, u, StrokePath(u, stroke.rows, robot, cell), robot, basis);
+    const auto real_s = [&](std::size_t row) { return law.g[law.knot_sample[row]].s; };
+    s_start = real_s(stroke.first_process);
+    s_end = real_s(stroke.last_process);
+    if (options.sample_time_s > 0) {
+      const double loop_real = real_s(stroke.first_process + std::size_t(n)) - s_start;
+      speed = loop_real / (intervals * options.sample_time_s);
+    }
+    const double needed = kPi * speed * speed / (4 * options.ramp_accel_mm_s2);
+    const double shortest = std::min(s_start, law.g.back().s - s_end);
+    if (shortest >= needed * (1 - 1e-9) || attempt == 3) break;
+    ramp_wanted += needed - shortest;
   }
 
-  const Joints q_closing = closing_joints(loop, robot, cell);
-  const Stroke stroke = build_stroke(loop, q_closing, robot, cell, options, ramp_wanted);
-
-  // Geometry: Q(s) over the stroke.
-  const std::size_t K = stroke.rows.size();
-  const std::vector<double> s = arc_lengths(stroke.rows);
-  std::vector<Joints> knots_q(K);
-  for (std::size_t k = 0; k < K; ++k) knots_q[k] = stroke.rows[k].q;
-  const JointSpline spline(s, knots_q);
-  const double s_start = s[stroke.first_process], s_end = s[stroke.last_process];
-
   Trajectory out;
-  const Law law = plan_law(s, spline, robot, speed, s_start, s_end, ramp_wanted, out.warnings);
+  plan_law(law, robot, speed, s_start, s_end, options.ramp_accel_mm_s2, out.warnings);
   out.required_joint_speed_ratio = law.required_speed_ratio;
   out.required_joint_accel_ratio = law.required_accel_ratio;
+  const std::size_t K = stroke.rows.size();
 
   add_timed_rows(out, stroke, law, robot, cell, options);
   const std::size_t row_offset = options.approach_mm > 0 ? 1 : 0;  // the approach start row
@@ -824,7 +987,7 @@ Trajectory plan_trajectory(const JointPath& path, const Robot& robot, const Cell
   out.duration_s = out.points[last_row].t - out.points[first_row].t;
   out.total_s = out.points.back().t;
   out.target_speed_mm_s = speed;
-  out.ramp_mm = std::min(stroke.run_up, stroke.run_out);
+  out.ramp_mm = std::min(s_start, law.g.back().s - s_end);
   out.ramp_s = law.ramp_up_s;
 
   out.slowdowns = find_slowdowns(law, speed, s_start, s_end, row_offset, K);

@@ -27,6 +27,11 @@ JointPath circle_path(bool follow_tangent = true) {
 }
 
 double chord() { return 2 * kRadius * std::sin(pi / kPoints); }  // exact for the circle
+/// The circle's arc between neighbouring points: the TCP's real path per interval. The joint
+/// spline's path lies on the circle to 1e-4 mm (ReferenceFollowsTheArcNotTheChords), so lengths
+/// measured along it match arcs to about 1e-6 of their length.
+double arc() { return 2 * pi * kRadius / kPoints; }
+constexpr double kArcRel = 1e-5;
 
 /// A flat "sole" with a round heel and a sharp toe: the convex hull of a circle of radius
 /// `heel` at the origin and one of radius `toe` at (length, 0), counter-clockwise seen from
@@ -119,7 +124,7 @@ TEST(PlanTrajectory, RowsOfTheLoopWithRunUpRunOutApproachAndRetract) {
   const double wanted = pi * 40 * 40 / (4 * 20);
   const int m = int(std::ceil(wanted / chord() - 1e-9));
   ASSERT_EQ(int(p.size()), 1 + m + (kPoints + 1) + m + 1);
-  EXPECT_NEAR(tr.ramp_mm, m * chord(), 1e-9);
+  EXPECT_NEAR(tr.ramp_mm, m * arc(), m * arc() * kArcRel);
   const std::size_t P0 = first_of(tr, Segment::process), last = last_of(tr, Segment::process);
   EXPECT_EQ(P0, std::size_t(1 + m));
   EXPECT_EQ(last, P0 + kPoints);
@@ -173,9 +178,10 @@ TEST(PlanTrajectory, RowsOfTheLoopWithRunUpRunOutApproachAndRetract) {
   // Approach and retract: approach_mm / approach_speed_mm_s each (no limit binds here).
   EXPECT_NEAR(p[1].t - p[0].t, 0.6, 1e-12);
   EXPECT_NEAR(p.back().t - p[p.size() - 2].t, 0.6, 1e-12);
-  // Duration: the loop (n chords) at 40 mm/s; total adds the ramps (each 2 d / v) and the moves.
-  EXPECT_NEAR(tr.duration_s, kPoints * chord() / 40, 1e-9);
-  EXPECT_NEAR(tr.ramp_s, 2 * m * chord() / 40, 1e-9);
+  // Duration: the loop (the circle, n arcs) at 40 mm/s; total adds the ramps (each 2 d / v) and
+  // the moves.
+  EXPECT_NEAR(tr.duration_s, kPoints * arc() / 40, kPoints * arc() / 40 * kArcRel);
+  EXPECT_NEAR(tr.ramp_s, 2 * m * arc() / 40, 2 * m * arc() / 40 * kArcRel);
   EXPECT_NEAR(tr.total_s, tr.duration_s + 2 * tr.ramp_s + 1.2, 1e-9);
   EXPECT_EQ(tr.target_speed_mm_s, 40.0);
   EXPECT_TRUE(tr.slowdowns.empty());
@@ -196,12 +202,13 @@ TEST(PlanTrajectory, ConstantTcpSpeedOnTheInterpolatedReference) {
       length += v * 0.001;
     }
     // duration = loop length / speed (the circle's own length: the reference follows the arc,
-    // slightly longer than the chords).
-    EXPECT_NEAR(tr.duration_s, kPoints * chord() / 40, 1e-9);
+    // slightly longer than the chords, and is timed along it).
+    EXPECT_NEAR(tr.duration_s, kPoints * arc() / 40, kPoints * arc() / 40 * kArcRel);
     EXPECT_NEAR(length, 2 * pi * kRadius, 2 * pi * kRadius * tol::planned_speed_rel);
     EXPECT_NEAR(tr.tcp_speed_mm_s, 40, 40 * tol::planned_speed_rel);
     EXPECT_NEAR(tr.tcp_speed_min_mm_s, 40, 40 * tol::planned_speed_rel);
     EXPECT_NEAR(tr.tcp_speed_max_mm_s, 40, 40 * tol::planned_speed_rel);
+    EXPECT_EQ(tr.even_speed_share, 1.0);
   }
 }
 
@@ -255,13 +262,28 @@ TEST(PlanTrajectory, SampleTimeSetsTheSpeedFromTheLoop) {
   const Trajectory tr =
       plan_trajectory(circle_path(), solepath::test::paper_robot(), Cell{}, options);
   EXPECT_NEAR(tr.duration_s, 14.6, 1e-9);
-  EXPECT_NEAR(tr.target_speed_mm_s, kPoints * chord() / 14.6, 1e-9);
+  EXPECT_NEAR(tr.target_speed_mm_s, 2 * pi * kRadius / 14.6, 2 * pi * kRadius / 14.6 * kArcRel);
   const std::size_t P0 = first_of(tr, Segment::process);
   for (int i = 1; i <= kPoints; ++i) {
-    EXPECT_NEAR(tr.points[P0 + i].t - tr.points[P0 + i - 1].t, 0.1, 1e-9);  // equal chords
+    EXPECT_NEAR(tr.points[P0 + i].t - tr.points[P0 + i - 1].t, 0.1, 0.1 * kArcRel);  // equal arcs
   }
   EXPECT_NEAR(tr.tcp_speed_mm_s, tr.target_speed_mm_s,
               tr.target_speed_mm_s * tol::planned_speed_rel);
+
+  // Unequal intervals (a teardrop: 2 mm spacing rounded to whole points, tight toe, and a path
+  // where the real arc differs from the chords most at the toe): still points x 0.1 s, the
+  // speed along the real path constant.
+  double toe_from = 0, toe_to = 0;
+  const auto poses = teardrop_poses(60, 6, 200, 2, {340, -40, 200}, toe_from, toe_to);
+  const Robot robot = solepath::test::paper_robot();
+  const Trajectory drop =
+      plan_trajectory(solve_ik(poses, robot, Cell{}, IkOptions{}), robot, Cell{}, options);
+  EXPECT_NEAR(drop.duration_s, 0.1 * double(poses.size()), 1e-9);
+  EXPECT_TRUE(drop.slowdowns.empty());
+  EXPECT_NEAR(drop.tcp_speed_min_mm_s, drop.target_speed_mm_s,
+              drop.target_speed_mm_s * tol::planned_speed_rel);
+  EXPECT_NEAR(drop.tcp_speed_max_mm_s, drop.target_speed_mm_s,
+              drop.target_speed_mm_s * tol::planned_speed_rel);
 }
 
 TEST(PlanTrajectory, OverlapContinuesAlongTheLoopByExactlyItsLength) {
@@ -284,7 +306,10 @@ TEST(PlanTrajectory, OverlapContinuesAlongTheLoopByExactlyItsLength) {
         (tr.points[closing + k].T_base_tcp.translation() - path.T_base_tcp[k].translation()).norm(),
         tol::geometry_mm);
   }
-  EXPECT_NEAR(tr.duration_s, (kPoints * chord() + 10) / 40, 1e-9);
+  // The overlap's 10 mm of chords is 10 mm x arc / chord of the circle.
+  const double overlap_arc = 10 * arc() / chord();
+  EXPECT_NEAR(tr.duration_s, (kPoints * arc() + overlap_arc) / 40,
+              (kPoints * arc() + overlap_arc) / 40 * kArcRel);
   // The run-out starts with the rest of the cut chord and goes on along the loop.
   EXPECT_EQ(tr.points[last + 1].segment, Segment::retract);
   EXPECT_LT((tr.points[last + 1].T_base_tcp.translation() - path.T_base_tcp[full + 1].translation())
@@ -358,6 +383,154 @@ TEST(PlanTrajectory, ASharpToeAtHighSpeedIsSlowedOnlyThere) {
     ++away;
   }
   EXPECT_GT(away, 2 * slow);  // most of the loop runs at full speed
+}
+
+/// The circle with the tool axis leaning sideways (about the direction of travel) by up to
+/// `lean_deg` over a short stretch: 0 -> lean over `rise_mm`, held `hold_mm`, back over
+/// `rise_mm`, starting `from_mm` after P0. With a gun 150 mm long the flange swings several
+/// times as far as the TCP moves there, so the joints turn fast between rows.
+std::vector<Eigen::Isometry3d> leaning_circle(double lean_deg, double from_mm, double rise_mm,
+                                              double hold_mm) {
+  std::vector<Eigen::Isometry3d> poses =
+      solepath::test::circle_poses(kCentre, kRadius, kPoints, true);
+  for (int i = 0; i < kPoints; ++i) {
+    const double s = 2 * pi * kRadius * i / kPoints - from_mm;
+    double f = 0;  // 0..1, smooth (1 - cos) rise and fall
+    if (s > 0 && s < rise_mm) f = (1 - std::cos(pi * s / rise_mm)) / 2;
+    if (s >= rise_mm && s <= rise_mm + hold_mm) f = 1;
+    const double back = s - rise_mm - hold_mm;
+    if (back > 0 && back < rise_mm) f = (1 + std::cos(pi * back / rise_mm)) / 2;
+    const Eigen::Vector3d tangent = poses[i].linear().col(0);
+    poses[i].linear() = Eigen::AngleAxisd(f * lean_deg * pi / 180, tangent) * poses[i].linear();
+  }
+  return poses;
+}
+
+Cell gun_cell() {
+  Cell cell;
+  cell.T_flange_tcp.translation() = Eigen::Vector3d(0, 0, 150);
+  return cell;
+}
+
+/// The lean of 20 deg within 16 mm, held 12 mm, from 100 mm after P0.
+JointPath leaning_path(const Robot& robot) {
+  IkOptions ik;
+  ik.max_step_deg = 30;
+  return solve_ik(leaning_circle(20, 100, 16, 12), robot, gun_cell(), ik);
+}
+
+/// TCP speed (with the cell's tool) of the interpolated reference over consecutive 1 ms
+/// intervals of the process segment, each with the path length run before it.
+struct SpeedSample {
+  double along_mm = 0, speed = 0;
+};
+std::vector<SpeedSample> process_speeds(const Trajectory& tr, const Robot& robot,
+                                        const Cell& cell) {
+  auto tcp = [&](double t) -> Eigen::Vector3d {
+    return (forward_kinematics(robot, interpolate_joints(tr, t).q) * cell.T_flange_tcp)
+        .translation();
+  };
+  const double t0 = tr.points[first_of(tr, Segment::process)].t;
+  const double t1 = tr.points[last_of(tr, Segment::process)].t;
+  std::vector<SpeedSample> out;
+  double along = 0;
+  Eigen::Vector3d previous = tcp(t0);
+  for (double t = t0 + 0.001; t <= t1 + 1e-12; t += 0.001) {
+    const Eigen::Vector3d p = tcp(t);
+    const double d = (p - previous).norm();
+    out.push_back({along, d / 0.001});
+    along += d;
+    previous = p;
+  }
+  return out;
+}
+
+TEST(PlanTrajectory, TargetSpeedAlongTheRealPathThroughAFastWristTurn) {
+  // A 20 deg lean within 16 mm with a 150 mm gun: the flange swings 52 mm there. The joints
+  // interpolated over the chords (the timing this replaced) move the TCP unevenly there;
+  // along the TCP's real path the speed stays the target.
+  const Robot robot = solepath::test::paper_robot();
+  const JointPath path = leaning_path(robot);
+  const Trajectory over_chords = solepath::kinematics::detail::plan_trajectory(
+      path, robot, gun_cell(), TrajectoryOptions{}, TimingBasis::chords);
+  EXPECT_TRUE(over_chords.tcp_speed_min_mm_s < 40 * 0.95 || over_chords.tcp_speed_max_mm_s > 40 * 1.05)
+      << over_chords.tcp_speed_min_mm_s << " to " << over_chords.tcp_speed_max_mm_s;
+  const Trajectory tr = plan_trajectory(path, robot, gun_cell(), TrajectoryOptions{});
+  ASSERT_TRUE(tr.slowdowns.empty()) << tr.warnings.front();
+  double length = 0;
+  for (const SpeedSample& x : process_speeds(tr, robot, gun_cell())) {
+    EXPECT_NEAR(x.speed, 40, 40 * tol::planned_speed_rel) << "at " << x.along_mm << " mm";
+    length += x.speed * 0.001;
+  }
+  EXPECT_NEAR(tr.tcp_speed_min_mm_s, 40, 40 * tol::planned_speed_rel);
+  EXPECT_NEAR(tr.tcp_speed_max_mm_s, 40, 40 * tol::planned_speed_rel);
+  EXPECT_NEAR(tr.duration_s, length / 40, 1e-3);
+  EXPECT_EQ(tr.even_speed_share, 1.0);
+  // The path the reference runs is near the circle: its length is the circle's to 0.1 %.
+  EXPECT_NEAR(length, 2 * pi * kRadius, 2 * pi * kRadius * 1e-3);
+}
+
+TEST(PlanTrajectory, ASlowDownNamesTheJointAndLimitAndBlendsAtItsOwnAcceleration) {
+  // The wrist turn at 40 mm/s needs some joint to move far faster than anywhere else; with that
+  // joint's speed limit at 60 % of what the turn needs, the turn (and only the turn) is slowed.
+  Robot robot = solepath::test::paper_robot();
+  const JointPath path = leaning_path(robot);
+  TrajectoryOptions options;
+  options.ramp_accel_mm_s2 = 50;
+  const Trajectory free_run = plan_trajectory(path, robot, gun_cell(), options);
+  int joint = 0;
+  double peak = 0;  // that joint's peak speed, rad/s, over the process rows
+  for (std::size_t k = first_of(free_run, Segment::process);
+       k <= last_of(free_run, Segment::process); ++k) {
+    for (int j = 0; j < 6; ++j) {
+      if (std::abs(free_run.points[k].dq[j]) / robot.max_speed[j] > peak / robot.max_speed[joint]) {
+        joint = j;
+        peak = std::abs(free_run.points[k].dq[j]);
+      }
+    }
+  }
+  robot.max_speed[joint] = 0.6 * peak;
+  const Trajectory tr = plan_trajectory(path, robot, gun_cell(), options);
+
+  EXPECT_GT(tr.required_joint_speed_ratio, 1.5);
+  EXPECT_LE(tr.max_joint_speed_ratio, 1.0 + 1e-6);
+  ASSERT_GE(tr.slowdowns.size(), 1u);
+  const double v = 40, A = options.ramp_accel_mm_s2;
+  for (const SlowDown& sd : tr.slowdowns) {
+    EXPECT_EQ(sd.joint, joint + 1);
+    EXPECT_EQ(sd.limit, "speed");
+    // The joint's speed is |dQ/ds| v: at 60 % of the limit the turn runs at most 0.6 x 0.95 v.
+    EXPECT_LT(sd.min_speed_mm_s, 0.6 * v);
+    EXPECT_GT(sd.min_speed_mm_s, 0.2 * v);
+    // Within the lean's stretch (100 to 144 mm) widened by the blend, pi (v^2 - c^2) / (4 A).
+    const double blend = pi * (v * v - sd.min_speed_mm_s * sd.min_speed_mm_s) / (4 * A);
+    EXPECT_GT(sd.to_mm, 100);
+    EXPECT_LT(sd.from_mm, 144);
+    EXPECT_GT(sd.from_mm, 100 - blend - 2);
+    EXPECT_LT(sd.to_mm, 144 + blend + 2);
+  }
+  // Measured on the reference: the target outside the slow-downs, never above it; the blends'
+  // tangential acceleration (10 ms differences) peaks near A and not above it.
+  const std::vector<SpeedSample> v_of = process_speeds(tr, robot, gun_cell());
+  double peak_accel = 0, slow_mm = 0;
+  auto inside = [&](double s) {
+    for (const SlowDown& sd : tr.slowdowns)
+      if (s >= sd.from_mm - 0.5 && s <= sd.to_mm + 0.5) return true;
+    return false;
+  };
+  for (std::size_t i = 0; i < v_of.size(); ++i) {
+    EXPECT_LE(v_of[i].speed, v * (1 + tol::planned_speed_rel)) << v_of[i].along_mm;
+    if (!inside(v_of[i].along_mm)) {
+      EXPECT_NEAR(v_of[i].speed, v, v * tol::planned_speed_rel) << v_of[i].along_mm;
+    }
+    if (i >= 10) peak_accel = std::max(peak_accel, std::abs(v_of[i].speed - v_of[i - 10].speed) / 0.01);
+  }
+  EXPECT_LE(peak_accel, A * 1.1);
+  EXPECT_GT(peak_accel, A * 0.5);
+  for (const SlowDown& sd : tr.slowdowns) slow_mm += sd.to_mm - sd.from_mm;
+  const double loop = v_of.back().along_mm;
+  EXPECT_NEAR(tr.even_speed_share, 1 - slow_mm / loop, 0.01);
+  EXPECT_LT(tr.even_speed_share, 1.0);
 }
 
 TEST(PlanTrajectory, ReferenceFollowsTheArcNotTheChords) {

@@ -46,6 +46,7 @@ class TrajectoryStage final : public Stage {
         {"tcp_speed_mm_s", t.tcp_speed_mm_s},
         {"tcp_speed_min_mm_s", t.tcp_speed_min_mm_s},
         {"tcp_speed_max_mm_s", t.tcp_speed_max_mm_s},
+        {"even_speed_share", t.even_speed_share},
         {"max_joint_speed_ratio", t.max_joint_speed_ratio},
         {"max_joint_accel_ratio", t.max_joint_accel_ratio},
         {"required_joint_speed_ratio", t.required_joint_speed_ratio},
@@ -110,6 +111,7 @@ class TrajectoryStage final : public Stage {
              {"tcp_speed_mm_s", number(t.tcp_speed_mm_s)},
              {"tcp_speed_min_mm_s", number(t.tcp_speed_min_mm_s)},
              {"tcp_speed_max_mm_s", number(t.tcp_speed_max_mm_s)},
+             {"even_speed_share", number(t.even_speed_share)},
              {"max_joint_speed_ratio", number(t.max_joint_speed_ratio)},
              {"max_joint_accel_ratio", number(t.max_joint_accel_ratio)},
              {"required_joint_speed_ratio", number(t.required_joint_speed_ratio)},
@@ -179,6 +181,7 @@ class TrajectoryStage final : public Stage {
     t.tcp_speed_mm_s = get_number(state, "tcp_speed_mm_s", dir);
     t.tcp_speed_min_mm_s = get_number(state, "tcp_speed_min_mm_s", dir);
     t.tcp_speed_max_mm_s = get_number(state, "tcp_speed_max_mm_s", dir);
+    t.even_speed_share = get_number(state, "even_speed_share", dir);
     t.max_joint_speed_ratio = get_number(state, "max_joint_speed_ratio", dir);
     t.max_joint_accel_ratio = get_number(state, "max_joint_accel_ratio", dir);
     t.required_joint_speed_ratio = get_number(state, "required_joint_speed_ratio", dir);

@@ -178,9 +178,10 @@ class IkFailure : public std::runtime_error {
 
 struct TrajectoryOptions {
   double speed_mm_s = 40;            ///< process TCP speed (0 = use sample_time_s)
-  /// Time per process interval (0 = use speed_mm_s): the process speed is then the loop's length
-  /// over (points x sample_time_s), so the loop takes points x sample_time_s (the paper: 146 x
-  /// 0.1 s) and the speed stays constant although the chords differ slightly.
+  /// Time per rim interval (0 = use speed_mm_s): the process speed is then the length of the
+  /// TCP's real path round the loop over (rim intervals x sample_time_s), so the loop takes rim
+  /// intervals x sample_time_s (the paper: 146 x 0.1 s) and the speed stays constant although
+  /// the intervals differ slightly.
   double sample_time_s = 0;
   double approach_mm = 30;           ///< lead-in and lead-out along the tool axis (0 = none)
   double approach_speed_mm_s = 50;   ///< speed the programs give the lead-in and lead-out moves
@@ -188,7 +189,8 @@ struct TrajectoryOptions {
   /// Peak TCP acceleration (mm/s^2) of the run-up from rest to process speed, along the loop
   /// before P0, and of the run-out after the last process point back to rest. The run-up length
   /// follows: pi v^2 / (4 ramp_accel_mm_s2), rounded up to whole chords of the loop. A local
-  /// slow-down (where a joint limit binds) blends in and out over the same length.
+  /// slow-down (where a joint limit binds) from v to c blends in and out at the same peak
+  /// acceleration, over pi (v^2 - c^2) / (4 ramp_accel_mm_s2) either side.
   double ramp_accel_mm_s2 = 20;
   void validate() const;
 };
@@ -239,6 +241,9 @@ struct Trajectory {
   double tcp_speed_mm_s = 0;            ///< mean over the process segment (FK at 1 kHz)
   double tcp_speed_min_mm_s = 0;        ///< slowest and fastest 1 ms interval of the process
   double tcp_speed_max_mm_s = 0;
+  /// Share of the process segment's path length (FK at 1 kHz) run within 5 % of the target
+  /// speed, the slow-downs' stretches (their blends included) counted as uneven: 1 = even bead.
+  double even_speed_share = 0;
   /// Largest |joint velocity| / max_speed and |joint acceleration| / max_accel of the reference
   /// (sampled at 1 kHz and at every row) over the whole motion, after any slow-down.
   double max_joint_speed_ratio = 0;
@@ -248,7 +253,7 @@ struct Trajectory {
   double required_joint_speed_ratio = 0;
   double required_joint_accel_ratio = 0;
   std::vector<SlowDown> slowdowns;
-  double ramp_mm = 0;                   ///< run-up (before P0) and run-out lengths along the loop
+  double ramp_mm = 0;                   ///< run-up (before P0) and run-out lengths along the TCP path
   double ramp_s = 0;                    ///< time of the run-up from rest to process speed
   /// Largest distance of the reference TCP (the smooth curve the simulation follows) from the
   /// straight moves between process rows that the programs command: the chord sagitta.
@@ -271,19 +276,35 @@ struct Trajectory {
 ///   retract end         R1 backed off approach_mm                    (retract; at rest)
 /// With approach_mm = 0 the approach start and retract end rows are left out.
 ///
-/// Timing: between rest rows the joints follow q(t) = Q(s(t)), Q a C2 cubic spline through the
-/// rows' joints over the TCP's arc length s, and s(t) a time law: a run-up whose speed rises as
-/// (1 - cos) from rest to the process speed with zero acceleration at both ends, the process
-/// speed, the mirrored run-out. Where the process speed would need more than 95 % of a joint's
-/// speed or acceleration limit, the speed is lowered there (below every such cap, blended in
-/// and out smoothly over ramp_mm) and the stretch listed in slowdowns. The approach and retract
-/// moves take approach_mm / approach_speed_mm_s (longer if a joint limit needs it), rest to rest.
+/// Timing: between rest rows the joints follow q(t) = Q(s(t)): the TCP's path is a C2 cubic
+/// spline of its position through the rows' positions (over their chord length), so it strays
+/// from each chord only by that spline's sagitta, with the orientation of a C2 cubic spline of
+/// the rows' joints; Q solves that path's poses on the branch, nearest to the joint spline, and
+/// s is the TCP's arc length along the path, so that ds/dt is the TCP's real speed; s(t) a time
+/// law: a run-up whose speed rises as (1 - cos) from rest to the process speed with zero
+/// acceleration at both ends, the process speed, the mirrored run-out. The process speed with
+/// sample_time_s is the real path's length round the loop over (rim intervals x sample_time_s).
+/// Where the process speed would need more than 95 % of a joint's speed or acceleration limit,
+/// the speed is lowered there, below every such cap, each blended in and out with a peak
+/// tangential acceleration of ramp_accel_mm_s2 (so a shallow dip is short, a deep one long), and
+/// the stretch listed in slowdowns. The approach and retract moves take approach_mm /
+/// approach_speed_mm_s (longer if a joint limit needs it), rest to rest.
 /// Rows carry the resulting q, dq, ddq. Joints of rows the loop does not provide (closing P0, the
 /// last overlap row, approach start, retract end): the IK solution nearest to the neighbouring
 /// row, followed along the move in 1 mm steps so that a branch change on the way is caught.
 /// Throws std::runtime_error when an added row cannot be reached on the branch or within limits.
 Trajectory plan_trajectory(const JointPath& path, const Robot& robot, const Cell& cell,
                            const TrajectoryOptions& options);
+
+/// The reference plan_trajectory builds: along the TCP's real path (the position spline and the
+/// joints that follow it, what plan_trajectory does), or the joint spline timed over the chords
+/// between the rows (the timing before issue 16, whose TCP strays from the chords and from the
+/// target speed where the joints step by several degrees; kept as the bench's baseline).
+enum class TimingBasis { real_path, chords };
+namespace detail {
+Trajectory plan_trajectory(const JointPath& path, const Robot& robot, const Cell& cell,
+                           const TrajectoryOptions& options, TimingBasis basis);
+}  // namespace detail
 
 /// The joint reference at time t, as simulate_tracking follows it and as the TCP speed is
 /// measured: between rows i and i+1 the quintic polynomial that matches q, dq and ddq of both
