@@ -798,6 +798,9 @@ void measure_tcp_speed(Trajectory& out, const Robot& robot, const Cell& cell,
   const int samples = std::max(1, int(std::ceil((t_b - t_a) / kSampleS - 1e-9)));
   Eigen::Vector3d previous = reference_tcp(out, robot, cell, t_a);
   double length = 0, even = 0, slowest = std::numeric_limits<double>::infinity(), fastest = 0;
+  // Outside the slow-downs and beyond kEvenSpeedRel of the target: length, slowest, fastest.
+  double uneven_mm = 0, uneven_slowest = std::numeric_limits<double>::infinity(),
+         uneven_fastest = 0;
   auto in_slowdown = [&](double from_mm, double to_mm) {
     for (const SlowDown& sd : out.slowdowns)
       if (to_mm > sd.from_mm && from_mm < sd.to_mm) return true;
@@ -812,9 +815,13 @@ void measure_tcp_speed(Trajectory& out, const Robot& robot, const Cell& cell,
       const double v = d / (tb - ta);
       slowest = std::min(slowest, v);
       fastest = std::max(fastest, v);
-      if (std::abs(v - out.target_speed_mm_s) <= kEvenSpeedRel * out.target_speed_mm_s &&
-          !in_slowdown(length, length + d)) {
-        even += d;
+      const bool slowed = in_slowdown(length, length + d);
+      if (std::abs(v - out.target_speed_mm_s) <= kEvenSpeedRel * out.target_speed_mm_s) {
+        if (!slowed) even += d;
+      } else if (!slowed) {
+        uneven_mm += d;
+        uneven_slowest = std::min(uneven_slowest, v);
+        uneven_fastest = std::max(uneven_fastest, v);
       }
     }
     length += d;
@@ -824,6 +831,16 @@ void measure_tcp_speed(Trajectory& out, const Robot& robot, const Cell& cell,
   out.tcp_speed_min_mm_s = std::isfinite(slowest) ? slowest : 0;
   out.tcp_speed_max_mm_s = fastest;
   out.even_speed_share = length > 0 ? even / length : 0;
+  // The quintics between rows follow the planned path closely only where it bends gently; at a
+  // corner of much more than 45 deg between two rows they stray from its constant speed.
+  if (uneven_mm > 1e-3 * length) {
+    out.warnings.push_back("the TCP speed strays more than 5 % from " +
+                           number(out.target_speed_mm_s) + " mm/s outside any slow-down over " +
+                           number(uneven_mm) + " mm of the path (" +
+                           number(100 * uneven_mm / length) + " %, from " +
+                           number(uneven_slowest) + " to " + number(uneven_fastest) +
+                           " mm/s), at its sharpest corners");
+  }
 }
 
 /// Joint speed and acceleration ratios over the whole motion, at 1 kHz and at the rows.
