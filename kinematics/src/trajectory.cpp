@@ -31,6 +31,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Sparse>
+
 #include "branch.hpp"
 #include "number.hpp"
 #include "solepath/kinematics/rotation.hpp"
@@ -278,6 +280,7 @@ struct LawSample {
   double s = 0;
   double u = 0;              // the spline's parameter (chord length through the rows)
   std::size_t interval = 0;  // spline interval the sample lies in
+  Joints q{};                // the joints on the path here
   Joints d1{}, d2{};         // dQ/ds, d2Q/ds2 along the real arc length
   double cap = std::numeric_limits<double>::infinity();  // speed cap from the limits
   int cap_joint = 0;         // 0-based joint and kind of the limit that sets `cap`
@@ -492,12 +495,12 @@ void make_law_grid(Law& law, const std::vector<double>& u, const StrokePath& pat
     Joints q1, q2;
     double rate = 1, rate_change = 0;
     if (chords) {
-      Joints q;
-      path.spline_joints(x.interval, x.u, q, q1, q2);
+      path.spline_joints(x.interval, x.u, x.q, q1, q2);
     } else {
       const double h = 1e-2 * (u[x.interval + 1] - u[x.interval]);
       const Joints before = path.following_joints(x.interval, x.u - h);
       const Joints here = path.following_joints(x.interval, x.u);
+      x.q = here;
       const Joints after = path.following_joints(x.interval, x.u + h);
       for (int j = 0; j < 6; ++j) {
         q1[j] = (after[j] - before[j]) / (2 * h);
@@ -700,10 +703,84 @@ double move_time(const Robot& robot, const TrajectoryOptions& options, const Joi
   return T * stretch;
 }
 
+/// The rows' dq and ddq that make the quintics between them (interpolate_joints) follow the
+/// planned joints best: where the path bends sharply within a row interval (a corner of 90 deg
+/// and more) the planned joints are far from a quintic in time, and the law's own derivatives at
+/// the rows give quintics whose TCP runs 25 to 59 mm/s at 40 there (the boot's tread). Per joint,
+/// a linear least-squares fit to every grid sample of the stroke's law, of the position and (times
+/// the interval's duration) the velocity, with a weak pull (1e-3) towards the law's derivatives
+/// at the rows; the rows at rest keep zero. The normal equations are banded (each interval
+/// couples two rows), solved sparse.
+void fit_row_derivatives(std::vector<TrajectoryPoint>& rows, std::size_t first, const Law& law) {
+  const std::size_t K = law.knot_sample.size();
+  if (K < 3) return;
+  const long size = long(2 * (K - 2));  // dq, ddq of rows 1 .. K-2 of the stroke
+  auto unknown = [](std::size_t k, int which) { return long(2 * (k - 1) + std::size_t(which)); };
+  for (int j = 0; j < 6; ++j) {
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(size);
+    // One residual: the sum of coefficient x unknown over `terms`, minus `target`.
+    auto add = [&](const std::vector<std::pair<long, double>>& terms, double target) {
+      for (const auto& [a, ca] : terms) {
+        rhs[a] += ca * target;
+        for (const auto& [b, cb] : terms) entries.emplace_back(a, b, ca * cb);
+      }
+    };
+    for (std::size_t k = 0; k + 1 < K; ++k) {
+      const TrajectoryPoint& A = rows[first + k];
+      const TrajectoryPoint& B = rows[first + k + 1];
+      const double h = B.t - A.t;
+      for (std::size_t i = law.knot_sample[k]; i <= law.knot_sample[k + 1]; ++i) {
+        const LawSample& x = law.g[i];
+        const double u = (x.t - law.g[law.knot_sample[k]].t) / h;
+        const double u2 = u * u, u3 = u2 * u, u4 = u3 * u, u5 = u4 * u;
+        // The quintic Hermite basis of interpolate_joints and its derivative along u:
+        // q = H0 qA + H1 h dqA + H2 h^2 ddqA + H3 qB + H4 h dqB + H5 h^2 ddqB.
+        const double H[6] = {1 - 10 * u3 + 15 * u4 - 6 * u5, u - 6 * u3 + 8 * u4 - 3 * u5,
+                             (u2 - 3 * u3 + 3 * u4 - u5) / 2, 10 * u3 - 15 * u4 + 6 * u5,
+                             -4 * u3 + 7 * u4 - 3 * u5, (u3 - 2 * u4 + u5) / 2};
+        const double D[6] = {-30 * u2 + 60 * u3 - 30 * u4, 1 - 18 * u2 + 32 * u3 - 15 * u4,
+                             u - 4.5 * u2 + 6 * u3 - 2.5 * u4, 30 * u2 - 60 * u3 + 30 * u4,
+                             -12 * u2 + 28 * u3 - 15 * u4, 1.5 * u2 - 4 * u3 + 2.5 * u4};
+        for (const bool velocity : {false, true}) {
+          const double* c = velocity ? D : H;  // velocity x h = D . (the same terms)
+          double target = velocity ? h * x.d1[j] * x.v : x.q[j];
+          target -= c[0] * A.q[j] + c[3] * B.q[j];
+          std::vector<std::pair<long, double>> terms;
+          if (k >= 1) {
+            terms.push_back({unknown(k, 0), c[1] * h});
+            terms.push_back({unknown(k, 1), c[2] * h * h});
+          }
+          if (k + 1 <= K - 2) {
+            terms.push_back({unknown(k + 1, 0), c[4] * h});
+            terms.push_back({unknown(k + 1, 1), c[5] * h * h});
+          }
+          add(terms, target);
+        }
+      }
+    }
+    for (std::size_t k = 1; k + 1 < K; ++k) {
+      const double h = rows[first + k + 1].t - rows[first + k].t;
+      add({{unknown(k, 0), 1e-3 * h}}, 1e-3 * h * rows[first + k].dq[j]);
+      add({{unknown(k, 1), 1e-3 * h * h}}, 1e-3 * h * h * rows[first + k].ddq[j]);
+    }
+    Eigen::SparseMatrix<double> normal(size, size);
+    normal.setFromTriplets(entries.begin(), entries.end());
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(normal);
+    if (solver.info() != Eigen::Success) return;  // keep the law's own derivatives
+    const Eigen::VectorXd x = solver.solve(rhs);
+    for (std::size_t k = 1; k + 1 < K; ++k) {
+      rows[first + k].dq[j] = x[unknown(k, 0)];
+      rows[first + k].ddq[j] = x[unknown(k, 1)];
+    }
+  }
+}
+
 /// The trajectory's rows: the approach start (with approach_mm), the stroke's rows at the law's
-/// times with q, dq and ddq (at rest at both ends), and the retract end.
+/// times with q, dq and ddq (at rest at both ends; with `fit`, dq and ddq fitted so the quintics
+/// follow the law between the rows), and the retract end.
 void add_timed_rows(Trajectory& out, const Stroke& stroke, const Law& law, const Robot& robot,
-                    const Cell& cell, const TrajectoryOptions& options) {
+                    const Cell& cell, const TrajectoryOptions& options, bool fit) {
   const bool approach = options.approach_mm > 0;
   const std::size_t K = stroke.rows.size();
   std::vector<TrajectoryPoint>& rows = out.points;
@@ -727,6 +804,7 @@ void add_timed_rows(Trajectory& out, const Stroke& stroke, const Law& law, const
     if (k == 0 || k + 1 == K) p.dq = p.ddq = Joints{};  // at rest
     rows.push_back(p);
   }
+  if (fit) fit_row_derivatives(rows, rows.size() - K, law);
   if (approach) {
     const TrajectoryPoint& last = rows.back();
     const Eigen::Isometry3d T = backed_off(last.T_base_tcp, options.approach_mm);
@@ -997,7 +1075,7 @@ Trajectory detail::plan_trajectory(const JointPath& path, const Robot& robot, co
   out.required_joint_accel_ratio = law.required_accel_ratio;
   const std::size_t K = stroke.rows.size();
 
-  add_timed_rows(out, stroke, law, robot, cell, options);
+  add_timed_rows(out, stroke, law, robot, cell, options, basis == TimingBasis::real_path);
   const std::size_t row_offset = options.approach_mm > 0 ? 1 : 0;  // the approach start row
   const std::size_t first_row = row_offset + stroke.first_process;
   const std::size_t last_row = row_offset + stroke.last_process;
