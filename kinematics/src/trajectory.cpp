@@ -1071,17 +1071,31 @@ Trajectory detail::plan_trajectory(const JointPath& path, const Robot& robot, co
 
   Trajectory out;
   plan_law(law, robot, speed, s_start, s_end, options.ramp_accel_mm_s2, out.warnings);
-  out.required_joint_speed_ratio = law.required_speed_ratio;
-  out.required_joint_accel_ratio = law.required_accel_ratio;
   const std::size_t K = stroke.rows.size();
 
-  add_timed_rows(out, stroke, law, robot, cell, options, basis == TimingBasis::real_path);
+  // The fitted rows follow the law more closely, but are not the law the limits were checked
+  // on: where they would pass a limit that the law's own derivatives keep, those are kept.
+  const bool fit = basis == TimingBasis::real_path;
+  const std::vector<std::string> law_warnings = out.warnings;
+  add_timed_rows(out, stroke, law, robot, cell, options, fit);
+  out.total_s = out.points.back().t;
+  if (fit) {
+    measure_joint_ratios(out, robot);
+    if (out.max_joint_speed_ratio > 1 + 1e-6 || out.max_joint_accel_ratio > 1 + 1e-6) {
+      out = Trajectory{};
+      out.warnings = law_warnings;
+      add_timed_rows(out, stroke, law, robot, cell, options, false);
+    }
+    out.max_joint_speed_ratio = out.max_joint_accel_ratio = 0;
+  }
   const std::size_t row_offset = options.approach_mm > 0 ? 1 : 0;  // the approach start row
   const std::size_t first_row = row_offset + stroke.first_process;
   const std::size_t last_row = row_offset + stroke.last_process;
   out.duration_s = out.points[last_row].t - out.points[first_row].t;
   out.total_s = out.points.back().t;
   out.target_speed_mm_s = speed;
+  out.required_joint_speed_ratio = law.required_speed_ratio;
+  out.required_joint_accel_ratio = law.required_accel_ratio;
   out.ramp_mm = std::min(s_start, law.g.back().s - s_end);
   out.ramp_s = law.ramp_up_s;
 

@@ -282,7 +282,9 @@ TEST(SimulateTracking, ErrorsAreTheTcpDifferencesOverTheProcessSegment) {
     const Eigen::Vector3d a = sim.linear().col(2), b = ref.linear().col(2);
     EXPECT_NEAR(s.orientation_error_deg, std::atan2(a.cross(b).norm(), a.dot(b)) * 180 / pi, 1e-9);
     // The paper's view: the tool axis against the plane normal to the planned axis.
-    EXPECT_NEAR(s.tool_plane_angle_deg, std::asin(std::abs(a.dot(b))) * 180 / pi, 1e-6);
+    // (|a.b| of two unit axes may round to just above 1 where they agree.)
+    EXPECT_NEAR(s.tool_plane_angle_deg, std::asin(std::min(1.0, std::abs(a.dot(b)))) * 180 / pi,
+                1e-6);
     if (s.process) {
       worst_recorded = std::max(worst_recorded, s.position_error_mm.norm());
       worst_axis = worst_axis.cwiseMax(s.position_error_mm.cwiseAbs());

@@ -510,7 +510,7 @@ TEST(PlanTrajectory, ASlowDownNamesTheJointAndLimitAndBlendsAtItsOwnAcceleration
     EXPECT_LT(sd.to_mm, 144 + blend + 2);
   }
   // Measured on the reference: the target outside the slow-downs, never above it; the blends'
-  // tangential acceleration (10 ms differences) peaks near A and not above it.
+  // tangential acceleration peaks near A and not above it.
   const std::vector<SpeedSample> v_of = process_speeds(tr, robot, gun_cell());
   double peak_accel = 0, slow_mm = 0;
   auto inside = [&](double s) {
@@ -523,7 +523,14 @@ TEST(PlanTrajectory, ASlowDownNamesTheJointAndLimitAndBlendsAtItsOwnAcceleration
     if (!inside(v_of[i].along_mm)) {
       EXPECT_NEAR(v_of[i].speed, v, v * tol::planned_speed_rel) << v_of[i].along_mm;
     }
-    if (i >= 10) peak_accel = std::max(peak_accel, std::abs(v_of[i].speed - v_of[i - 10].speed) / 0.01);
+    // Tangential acceleration v dv/ds over 100 ms (4 mm at most), where the 1 % ripple of the
+    // interpolated speed does not swamp it.
+    if (i >= 100) {
+      const SpeedSample& before = v_of[i - 100];
+      peak_accel = std::max(peak_accel,
+                            std::abs(v_of[i].speed * v_of[i].speed - before.speed * before.speed) /
+                                (2 * (v_of[i].along_mm - before.along_mm)));
+    }
   }
   EXPECT_LE(peak_accel, A * 1.1);
   EXPECT_GT(peak_accel, A * 0.5);
