@@ -111,6 +111,7 @@ void plan_with(benchmark::State& state, const JointPath& path, const Robot& robo
   state.counters["v_min_mm_s"] = tr.tcp_speed_min_mm_s;
   state.counters["v_max_mm_s"] = tr.tcp_speed_max_mm_s;
   state.counters["even_share"] = tr.even_speed_share;
+  state.counters["slowdowns"] = double(tr.slowdowns.size());
 }
 
 void BM_PlanTrajectoryPaperCaseOverChords(benchmark::State& state) {
