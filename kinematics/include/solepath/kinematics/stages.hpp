@@ -289,9 +289,12 @@ struct Trajectory {
 /// tangential acceleration of ramp_accel_mm_s2 (so a shallow dip is short, a deep one long), and
 /// the stretch listed in slowdowns. The approach and retract moves take approach_mm /
 /// approach_speed_mm_s (longer if a joint limit needs it), rest to rest.
-/// Rows carry the resulting q, dq, ddq. Joints of rows the loop does not provide (closing P0, the
-/// last overlap row, approach start, retract end): the IK solution nearest to the neighbouring
-/// row, followed along the move in 1 mm steps so that a branch change on the way is caught.
+/// Rows carry the resulting q, dq, ddq (dq and ddq a least-squares fit that makes the quintics
+/// of interpolate_joints follow the planned joints and speed between the rows, or the law's own
+/// derivatives where the fitted ones would pass a joint limit). Where the reference's TCP speed
+/// still strays beyond 5 % of the target outside the slow-downs (sharp corners), a warning says
+/// over how much of the path. Joints of rows the loop does not provide (closing P0, the last
+/// overlap row, approach start, retract end): the IK solution nearest to the neighbouring row, followed along the move in 1 mm steps so that a branch change on the way is caught.
 /// Throws std::runtime_error when an added row cannot be reached on the branch or within limits.
 Trajectory plan_trajectory(const JointPath& path, const Robot& robot, const Cell& cell,
                            const TrajectoryOptions& options);
