@@ -294,7 +294,8 @@ struct Trajectory {
 /// derivatives where the fitted ones would pass a joint limit). Where the reference's TCP speed
 /// still strays beyond 5 % of the target outside the slow-downs (sharp corners), a warning says
 /// over how much of the path. Joints of rows the loop does not provide (closing P0, the last
-/// overlap row, approach start, retract end): the IK solution nearest to the neighbouring row, followed along the move in 1 mm steps so that a branch change on the way is caught.
+/// overlap row, approach start, retract end): the IK solution nearest to the neighbouring row,
+/// followed along the move in 1 mm steps so that a branch change on the way is caught.
 /// Throws std::runtime_error when an added row cannot be reached on the branch or within limits.
 Trajectory plan_trajectory(const JointPath& path, const Robot& robot, const Cell& cell,
                            const TrajectoryOptions& options);
