@@ -23,7 +23,6 @@
 #include <pcl/filters/filter.h>
 #include <pcl/filters/radius_outlier_removal.h>
 #include <pcl/filters/statistical_outlier_removal.h>
-#include <pcl/filters/voxel_grid.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
@@ -45,6 +44,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace {
@@ -59,6 +59,36 @@ struct ScanFileError : std::runtime_error {
 
 constexpr std::size_t kMinPoints = 100;  // far fewer than any scan of a sole
 
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+/// A scan with no depth: every point of the object within a quarter of the floor distance of
+/// one plane (a floor seen alone, a sheet of paper, a synthetic plane). Nothing stands there to
+/// glue, so the file is refused rather than read as a sole without walls.
+void refuse_flat(const pcl::PointCloud<pcl::PointXYZ>& object, bool no_floor,
+                 const solepath_scan_request& r) {
+  if (object.empty()) return;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : object.points) mean += p.getVector3fMap().cast<double>();
+  mean /= static_cast<double>(object.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : object.points) {
+    const Eigen::Vector3d d = p.getVector3fMap().cast<double>() - mean;
+    cov += d * d.transpose();
+  }
+  cov /= static_cast<double>(object.size());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+  const double thickness = std::sqrt(std::max(solver.eigenvalues()[0], 0.0));
+  if (no_floor && thickness < 0.25 * r.floor_distance_mm) {
+    throw ScanFileError("all points lie on one plane (" + number(thickness) +
+                        " mm RMS off it): nothing stands on it to glue");
+  }
+}
+
 std::string lower_extension(const std::string& path) {
   const auto dot = path.find_last_of('.');
   std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
@@ -68,10 +98,10 @@ std::string lower_extension(const std::string& path) {
 
 /// XYZ / CSV text: the first three numbers of each line; separators are blanks, commas and
 /// semicolons; '#' starts a comment; a first line that is not numeric is a header.
-Cloud::Ptr read_text_points(const std::string& path) {
+std::vector<Eigen::Vector3d> read_text_points(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScanFileError("cannot open");
-  auto cloud = Cloud::Ptr(new Cloud);
+  std::vector<Eigen::Vector3d> cloud;
   std::string line;
   std::size_t line_number = 0;
   while (std::getline(in, line)) {
@@ -99,35 +129,190 @@ Cloud::Ptr read_text_points(const std::string& path) {
     }
     if (found == 0 && !bad) continue;  // blank or comment line
     if (found < 3 || bad) {
-      if (cloud->empty() && line_number == 1) continue;  // a header row
+      if (cloud.empty() && line_number == 1) continue;  // a header row
       throw ScanFileError("line " + std::to_string(line_number) + ": expected x y z numbers");
     }
-    cloud->push_back(pcl::PointXYZ(static_cast<float>(xyz[0]), static_cast<float>(xyz[1]),
-                                   static_cast<float>(xyz[2])));
+    cloud.emplace_back(xyz[0], xyz[1], xyz[2]);
   }
   return cloud;
 }
 
-Cloud::Ptr read_points(const solepath_scan_request& r) {
-  auto cloud = Cloud::Ptr(new Cloud);
-  if (r.points) {
-    cloud->reserve(r.point_count);
-    for (std::size_t i = 0; i < r.point_count; ++i) {
-      cloud->push_back(pcl::PointXYZ(static_cast<float>(r.points[3 * i]),
-                                     static_cast<float>(r.points[3 * i + 1]),
-                                     static_cast<float>(r.points[3 * i + 2])));
+/// The PCD header's counts against the file's size, before PCL's reader allocates from them: a
+/// 1 KB file that claims 10^9 points must be refused at once, not after 10 GB of allocation.
+void check_pcd_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) throw ScanFileError("cannot open");
+  const auto file_size = static_cast<std::uint64_t>(in.tellg());
+  in.seekg(0);
+  std::uint64_t values_per_point = 0, bytes_per_point = 0;
+  std::uint64_t points = 0, width = 0, height = 1;
+  bool have_points = false, have_width = false;
+  std::vector<std::uint64_t> sizes, counts;
+  std::string line, data;
+  std::uint64_t header_bytes = 0;
+  auto numbers = [&](std::istringstream& words, const std::string& key) {
+    std::vector<std::uint64_t> out;
+    std::string word;
+    while (words >> word) {
+      std::uint64_t v = 0;
+      const auto r = std::from_chars(word.data(), word.data() + word.size(), v);
+      if (r.ec != std::errc() || r.ptr != word.data() + word.size()) {
+        throw ScanFileError("PCD header: " + key + " '" + word.substr(0, 20) +
+                            "' is not a count");
+      }
+      out.push_back(v);
     }
-    return cloud;
+    return out;
+  };
+  // The header is a few hundred bytes; 64 KB without a DATA line is no PCD header.
+  while (header_bytes < 65536 && std::getline(in, line)) {
+    header_bytes += line.size() + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key.empty() || key[0] == '#') continue;
+    if (key == "SIZE") sizes = numbers(words, key);
+    else if (key == "COUNT") counts = numbers(words, key);
+    else if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
+      const auto v = numbers(words, key);
+      if (v.size() != 1) throw ScanFileError("PCD header: " + key + " needs one count");
+      if (key == "WIDTH") width = v[0], have_width = true;
+      else if (key == "HEIGHT") height = v[0];
+      else points = v[0], have_points = true;
+    } else if (key == "DATA") {
+      words >> data;
+      break;
+    }
+  }
+  if (data.empty()) throw ScanFileError("not a PCD point cloud (no DATA line in its header)");
+  if (!have_points && have_width) points = width * height;
+  if (have_width && height != 0 && width > UINT64_MAX / height) {
+    throw ScanFileError("PCD header: WIDTH x HEIGHT overflows");
+  }
+  if (have_width && have_points && width * height != points) {
+    throw ScanFileError("PCD header: WIDTH x HEIGHT = " + std::to_string(width * height) +
+                        " but POINTS = " + std::to_string(points));
+  }
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    const std::uint64_t count = i < counts.size() ? counts[i] : 1;
+    if (sizes[i] > 8 || count > 1000000) throw ScanFileError("PCD header: a field too large");
+    values_per_point += count;
+    bytes_per_point += sizes[i] * count;
+  }
+  const std::uint64_t data_bytes = file_size > header_bytes ? file_size - header_bytes : 0;
+  // What the data can hold at most: binary, the points' bytes; ASCII, one digit and one
+  // separator per value; compressed (LZF), whose best ratio is under 100 : 1, at most 100 times.
+  std::uint64_t most = 0;
+  if (data == "ascii") most = data_bytes / std::max<std::uint64_t>(2 * values_per_point, 1) + 1;
+  else if (data == "binary") most = data_bytes / std::max<std::uint64_t>(bytes_per_point, 1);
+  else if (data == "binary_compressed") most = 100 * data_bytes / std::max<std::uint64_t>(bytes_per_point, 1);
+  else throw ScanFileError("PCD header: unknown DATA '" + data.substr(0, 20) + "'");
+  if (points > most) {
+    throw ScanFileError("PCD header claims " + std::to_string(points) + " points, but the " +
+                        std::to_string(file_size) + "-byte file holds at most " +
+                        std::to_string(most));
+  }
+}
+
+/// Every field named `name` of a PCLPointCloud2 as doubles (any of PCL's numeric types); empty
+/// when the cloud has no such field.
+std::vector<double> pcd_field(const pcl::PCLPointCloud2& cloud, const std::string& name) {
+  const auto field = std::find_if(cloud.fields.begin(), cloud.fields.end(),
+                                  [&](const pcl::PCLPointField& f) { return f.name == name; });
+  std::vector<double> out;
+  if (field == cloud.fields.end()) return out;
+  const std::size_t n = static_cast<std::size_t>(cloud.width) * cloud.height;
+  if (static_cast<std::size_t>(cloud.point_step) * n > cloud.data.size()) {
+    throw ScanFileError("the PCD data is shorter than its header says");
+  }
+  out.resize(n);
+  const std::uint8_t* base = cloud.data.data() + field->offset;
+  auto read = [&](auto value, std::size_t i) {
+    if (field->offset + sizeof value > cloud.point_step) throw ScanFileError("PCD field overruns its point");
+    std::memcpy(&value, base + i * cloud.point_step, sizeof value);
+    return static_cast<double>(value);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    switch (field->datatype) {
+      case pcl::PCLPointField::INT8: out[i] = read(std::int8_t{}, i); break;
+      case pcl::PCLPointField::UINT8: out[i] = read(std::uint8_t{}, i); break;
+      case pcl::PCLPointField::INT16: out[i] = read(std::int16_t{}, i); break;
+      case pcl::PCLPointField::UINT16: out[i] = read(std::uint16_t{}, i); break;
+      case pcl::PCLPointField::INT32: out[i] = read(std::int32_t{}, i); break;
+      case pcl::PCLPointField::UINT32: out[i] = read(std::uint32_t{}, i); break;
+      case pcl::PCLPointField::FLOAT32: out[i] = read(float{}, i); break;
+      case pcl::PCLPointField::FLOAT64: out[i] = read(double{}, i); break;
+      default: throw ScanFileError("PCD field '" + name + "' has an unknown type");
+    }
+  }
+  return out;
+}
+
+/// The scan's points as read, in file units and double precision.
+std::vector<Eigen::Vector3d> read_points(const solepath_scan_request& r) {
+  std::vector<Eigen::Vector3d> points;
+  if (r.points) {
+    points.reserve(r.point_count);
+    for (std::size_t i = 0; i < r.point_count; ++i) {
+      points.emplace_back(r.points[3 * i], r.points[3 * i + 1], r.points[3 * i + 2]);
+    }
+    return points;
   }
   const std::string path = r.path ? r.path : "";
   const std::string ext = lower_extension(path);
   if (ext == "pcd") {
+    check_pcd_header(path);
+    pcl::PCLPointCloud2 blob;
     pcl::PCDReader reader;
-    if (reader.read(path, *cloud) < 0) throw ScanFileError("cannot read as a PCD point cloud");
-    return cloud;
+    if (reader.read(path, blob) < 0) throw ScanFileError("cannot read as a PCD point cloud");
+    const auto x = pcd_field(blob, "x"), y = pcd_field(blob, "y"), z = pcd_field(blob, "z");
+    if (x.empty() && y.empty() && z.empty() && blob.width * blob.height > 0) {
+      throw ScanFileError("the PCD has no x, y, z fields");
+    }
+    if (x.size() != y.size() || x.size() != z.size()) throw ScanFileError("the PCD lacks one of x, y, z");
+    points.reserve(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) points.emplace_back(x[i], y[i], z[i]);
+    return points;
   }
   if (ext == "xyz" || ext == "csv") return read_text_points(path);
   throw ScanFileError("not a scan format (." + ext + "); scans are PCD, PLY, XYZ or CSV");
+}
+
+/// A point that float arithmetic can carry: finite, and (from the cloud's median) small enough
+/// that its squared distances, after the largest unit's scale, stay finite as floats.
+constexpr double kFarthestFromMedian = 1e15;
+
+/// The points as floats relative to `origin` (the per-axis median, in file units): float
+/// precision is then spent on the sole, not on where the scanner's origin happens to be.
+/// Non-finite points and points too far for float arithmetic are dropped and counted.
+Cloud::Ptr to_float_cloud(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& origin,
+                          std::size_t& dropped) {
+  std::vector<double> axis;
+  axis.reserve(points.size());
+  origin.setZero();
+  for (int k = 0; k < 3; ++k) {
+    axis.clear();
+    for (const auto& p : points) {
+      if (p.allFinite()) axis.push_back(p[k]);
+    }
+    if (axis.empty()) break;
+    std::nth_element(axis.begin(), axis.begin() + static_cast<std::ptrdiff_t>(axis.size() / 2), axis.end());
+    origin[k] = axis[axis.size() / 2];
+  }
+  auto cloud = Cloud::Ptr(new Cloud);
+  cloud->reserve(points.size());
+  dropped = 0;
+  for (const auto& p : points) {
+    const Eigen::Vector3d d = p - origin;
+    if (!d.allFinite() || d.cwiseAbs().maxCoeff() > kFarthestFromMedian) {
+      ++dropped;
+      continue;
+    }
+    cloud->push_back(pcl::PointXYZ(static_cast<float>(d.x()), static_cast<float>(d.y()),
+                                   static_cast<float>(d.z())));
+  }
+  return cloud;
 }
 
 struct Segmented {
@@ -136,17 +321,58 @@ struct Segmented {
   float floor_offset = 0;         ///< the floor is up . p + floor_offset = 0
   std::size_t floor_points = 0, stray_points = 0, other_clusters = 0, other_points = 0;
   double size_mm = 0;             ///< largest extent of the object's axis-aligned box
+  std::size_t similar_clusters = 1;  ///< clusters of at least half the largest's points
+  std::size_t second_points = 0;  ///< points of the second largest cluster
+  bool only_floor = false;        ///< a floor was found and too little stands on it
 };
+
+/// One averaged point per occupied voxel of `leaf` mm, in the order the voxels are first met.
+/// Voxel indices are 64-bit and clamped, so no extent overflows them (PCL's VoxelGrid gives up
+/// on a cloud wider than 2^31 voxels and keeps every point, with a console warning).
+Cloud::Ptr voxel_average(const Cloud& cloud, double leaf) {
+  struct Key {
+    std::int64_t i, j, k;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& key) const noexcept {
+      const auto mix = [](std::uint64_t h, std::int64_t v) {
+        return (h ^ static_cast<std::uint64_t>(v)) * 0x9E3779B97F4A7C15ull;
+      };
+      return static_cast<std::size_t>(mix(mix(mix(0, key.i), key.j), key.k));
+    }
+  };
+  auto index = [leaf](float v) {
+    const double cell = std::floor(static_cast<double>(v) / leaf);
+    return static_cast<std::int64_t>(std::clamp(cell, -4e18, 4e18));
+  };
+  std::unordered_map<Key, std::size_t, KeyHash> slot;
+  slot.reserve(cloud.size() / 2 + 16);
+  std::vector<Eigen::Vector3d> sum;
+  std::vector<double> count;
+  for (const auto& p : cloud.points) {
+    const Key key{index(p.x), index(p.y), index(p.z)};
+    const auto [it, added] = slot.try_emplace(key, sum.size());
+    if (added) {
+      sum.emplace_back(Eigen::Vector3d::Zero());
+      count.push_back(0);
+    }
+    sum[it->second] += p.getVector3fMap().cast<double>();
+    count[it->second] += 1;
+  }
+  auto out = Cloud::Ptr(new Cloud);
+  out->reserve(sum.size());
+  for (std::size_t c = 0; c < sum.size(); ++c) {
+    const Eigen::Vector3f mean = (sum[c] / count[c]).cast<float>();
+    out->push_back(pcl::PointXYZ(mean.x(), mean.y(), mean.z()));
+  }
+  return out;
+}
 
 /// Voxel grid, floor, largest cluster - all in mm.
 Segmented segment(const Cloud& cloud_mm, const solepath_scan_request& r) {
   Segmented out;
-  auto voxels = Cloud::Ptr(new Cloud);
-  pcl::VoxelGrid<pcl::PointXYZ> grid;
-  grid.setInputCloud(cloud_mm.makeShared());
-  const auto leaf = static_cast<float>(r.voxel_mm);
-  grid.setLeafSize(leaf, leaf, leaf);
-  grid.filter(*voxels);
+  const Cloud::Ptr voxels = voxel_average(cloud_mm, r.voxel_mm);
   if (voxels->size() < kMinPoints) {
     out.object = voxels;
     return out;
@@ -202,6 +428,7 @@ Segmented segment(const Cloud& cloud_mm, const solepath_scan_request& r) {
   }
   if (rest->size() < kMinPoints) {
     out.object = rest;
+    out.only_floor = out.floor_points > 0;
     return out;
   }
 
@@ -238,6 +465,12 @@ Segmented segment(const Cloud& cloud_mm, const solepath_scan_request& r) {
   pcl::copyPointCloud(*rest, found.front(), *out.object);
   out.other_clusters = found.size() - 1;
   out.other_points = rest->size() - out.object->size();
+  out.similar_clusters = 1;
+  if (found.size() > 1) out.second_points = found[1].indices.size();
+  while (out.similar_clusters < found.size() &&
+         2 * found[out.similar_clusters].indices.size() >= found.front().indices.size()) {
+    ++out.similar_clusters;
+  }
   pcl::PointXYZ lo, hi;
   pcl::getMinMax3D(*out.object, lo, hi);
   out.size_mm = (hi.getVector3fMap() - lo.getVector3fMap()).maxCoeff();
@@ -323,12 +556,16 @@ CloudNormals::Ptr smooth_with_normals(const Cloud::Ptr& object, const Eigen::Vec
   return out;
 }
 
-void deliver(const pcl::PolygonMesh& polygons, solepath_scan_request& r) {
+/// The mesh to the caller, back where the file put it (`offset_mm`: the cloud's origin in mm).
+void deliver(const pcl::PolygonMesh& polygons, const Eigen::Vector3d& offset_mm,
+             solepath_scan_request& r) {
   Cloud vertices;
   pcl::fromPCLPointCloud2(polygons.cloud, vertices);
   std::vector<double> xyz;
   xyz.reserve(3 * vertices.size());
-  for (const auto& p : vertices) xyz.insert(xyz.end(), {p.x, p.y, p.z});
+  for (const auto& p : vertices) {
+    xyz.insert(xyz.end(), {p.x + offset_mm.x(), p.y + offset_mm.y(), p.z + offset_mm.z()});
+  }
   std::vector<std::int32_t> triangles;
   triangles.reserve(3 * polygons.polygons.size());
   for (const auto& polygon : polygons.polygons) {
@@ -455,34 +692,25 @@ pcl::PolygonMesh poisson_surface(const CloudNormals::Ptr& points, const solepath
   return mesh;
 }
 
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
 
 int reconstruct(solepath_scan_request& r) {
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // errors come back as text, not stderr
   auto warn = [&](const std::string& text) {
     if (r.warning) r.warning(r.context, text.c_str());
   };
-  Cloud::Ptr cloud = read_points(r);
-  r.points_read = cloud->size();
-  {
-    auto finite = Cloud::Ptr(new Cloud);
-    for (const auto& p : cloud->points) {
-      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite->push_back(p);
-    }
-    if (finite->size() < cloud->size()) {
-      warn(std::to_string(cloud->size() - finite->size()) +
-           " scan points with non-finite coordinates dropped");
-    }
-    cloud = finite;
+  const std::vector<Eigen::Vector3d> read = read_points(r);
+  r.points_read = read.size();
+  if (read.empty()) throw ScanFileError("the scan has no points");
+  Eigen::Vector3d origin;  // file units; the float cloud is relative to it
+  std::size_t unusable = 0;
+  Cloud::Ptr cloud = to_float_cloud(read, origin, unusable);
+  if (unusable > 0) {
+    warn(std::to_string(unusable) + " scan points dropped: coordinates not finite, or beyond " +
+         number(kFarthestFromMedian) + " file units from the cloud's median");
   }
   if (cloud->size() < kMinPoints) {
-    throw ScanFileError("only " + std::to_string(cloud->size()) +
-                        " usable points; a scan of a sole has thousands");
+    throw ScanFileError("only " + std::to_string(cloud->size()) + " usable points (of " +
+                        std::to_string(read.size()) + " read); a scan of a sole has thousands");
   }
 
   if (r.outlier_k > 0) {
@@ -500,6 +728,7 @@ int reconstruct(solepath_scan_request& r) {
   }
 
   Segmented chosen;
+  bool first_only_floor = false;
   int unit = -1;
   std::string sizes;
   for (std::size_t u = 0; u < r.unit_count && unit < 0; ++u) {
@@ -507,6 +736,7 @@ int reconstruct(solepath_scan_request& r) {
     const auto s = static_cast<float>(r.unit_scales[u]);
     for (auto& p : scaled.points) p.getVector3fMap() *= s;
     Segmented candidate = segment(scaled, r);
+    if (u == 0) first_only_floor = candidate.only_floor;
     const bool usable = candidate.object && candidate.object->size() >= kMinPoints;
     if (usable && candidate.size_mm >= r.min_size_mm && candidate.size_mm <= r.max_size_mm) {
       unit = static_cast<int>(u);
@@ -515,6 +745,11 @@ int reconstruct(solepath_scan_request& r) {
       sizes += (sizes.empty() ? "" : ", ") + number(candidate.size_mm / s);
     }
   }
+  if (unit < 0 && first_only_floor) {
+    throw ScanFileError("the scan is a plane and nothing on it (" + std::to_string(cloud->size()) +
+                        " points, fewer than " + std::to_string(kMinPoints) +
+                        " of them off the floor plane)");
+  }
   if (unit < 0) {
     throw ScanFileError("no unit explains the scanned object (largest cluster after removing the "
                         "floor measures " + sizes + " in file units; a sole is 100-400 mm in mm, "
@@ -522,6 +757,13 @@ int reconstruct(solepath_scan_request& r) {
   }
   r.unit_chosen = unit;
   r.size_found = chosen.size_mm;
+  if (chosen.similar_clusters > 1) {
+    throw ScanFileError(std::to_string(chosen.similar_clusters) + " objects of similar size in "
+                        "the scan - two soles side by side? (the second has " +
+                        std::to_string(100 * chosen.second_points / chosen.object->size()) +
+                        " % of the largest's points); scan one sole at a time");
+  }
+  refuse_flat(*chosen.object, chosen.up.isZero(), r);
   if (chosen.up.isZero()) {
     warn("scan: no floor plane found under the object; nothing removed as floor");
   } else {
@@ -549,9 +791,9 @@ int reconstruct(solepath_scan_request& r) {
     const pcl::PolygonMesh mesh = poisson_surface(points, r, closed, trimmed);
     warn("scan: Poisson surface, " + std::to_string(trimmed) +
          " triangles away from the data trimmed");
-    deliver(mesh, r);
+    deliver(mesh, origin * r.unit_scales[unit], r);
   } else {
-    deliver(greedy_surface(points, r), r);
+    deliver(greedy_surface(points, r), origin * r.unit_scales[unit], r);
   }
   return 0;
 }

@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <future>
@@ -195,11 +196,80 @@ void scan_mesh(void* context, const double* xyz, std::size_t vertex_count,
   }
 }
 
+/// What the scan library's own code prints while it runs - PCL's Poisson printf()s ("Vertex pair
+/// not in list"), PCL and VTK warnings - goes to a temporary file instead of the console, and from
+/// there into the import's warnings (report.json): every console line stays solepath's own.
+/// File descriptors are process-wide, so a line another thread prints in that time (run-batch)
+/// lands there too; scans run one at a time (below), so that is at most one scan's duration.
+class LibraryOutputCapture {
+ public:
+  LibraryOutputCapture() {
+    std::fflush(nullptr);
+    file_ = std::tmpfile();
+    if (!file_) return;
+    saved_out_ = ::dup(STDOUT_FILENO);
+    saved_err_ = ::dup(STDERR_FILENO);
+    if (saved_out_ < 0 || saved_err_ < 0) {
+      restore();
+      return;
+    }
+    ::dup2(::fileno(file_), STDOUT_FILENO);
+    ::dup2(::fileno(file_), STDERR_FILENO);
+  }
+  LibraryOutputCapture(const LibraryOutputCapture&) = delete;
+  LibraryOutputCapture& operator=(const LibraryOutputCapture&) = delete;
+  ~LibraryOutputCapture() { restore(); }
+
+  /// Ends the capture; the lines printed, as warnings (the first few, then how many more).
+  std::vector<std::string> finish() {
+    std::fflush(nullptr);
+    restore();
+    std::vector<std::string> lines;
+    if (!file_) return lines;
+    std::rewind(file_);
+    constexpr std::size_t kShown = 10;
+    std::size_t total = 0;
+    char buffer[512];
+    std::string line;
+    while (std::fgets(buffer, sizeof buffer, file_)) {
+      line += buffer;
+      if (line.back() != '\n' && !std::feof(file_)) continue;
+      while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+      if (!line.empty() && ++total <= kShown) {
+        std::replace(line.begin(), line.end(), '\t', ' ');
+        lines.push_back("scan library printed: " + line.substr(0, 300));
+      }
+      line.clear();
+    }
+    if (total > kShown) {
+      lines.push_back("scan library printed " + std::to_string(total - kShown) + " more lines");
+    }
+    std::fclose(file_);
+    file_ = nullptr;
+    return lines;
+  }
+
+ private:
+  void restore() {
+    if (saved_out_ >= 0) ::dup2(saved_out_, STDOUT_FILENO), ::close(saved_out_);
+    if (saved_err_ >= 0) ::dup2(saved_err_, STDERR_FILENO), ::close(saved_err_);
+    saved_out_ = saved_err_ = -1;
+  }
+  std::FILE* file_ = nullptr;
+  int saved_out_ = -1, saved_err_ = -1;
+};
+
 /// Reconstructs a surface from a scan (the file itself, or `points` already read). The mesh
 /// comes back in mm; `result` gets the units and the counts.
 geometry::TriMesh reconstruct_scan(const std::string& path, const std::vector<Eigen::Vector3d>* points,
                                    const ImportOptions& options, ImportedMesh& result) {
   const std::string library = find_scan_library();
+  // PCL's Poisson reconstruction keeps state in globals (its octree's splatting tables), so two
+  // scans reconstructed at once in one process corrupt each other ("NonLinearSplatOrientedPoint
+  // error", then a hang): run-batch and watch run chains in threads, so scans go one at a time.
+  static std::mutex scan_library_mutex;
+  const std::lock_guard<std::mutex> one_scan_at_a_time(scan_library_mutex);
+  LibraryOutputCapture library_output;  // from loading on: VTK may print as it starts
   void* handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) throw std::runtime_error("cannot load " + library + ": " + dlerror());
   // The library stays loaded: PCL and VTK are not written to be unloaded, and a second scan in
@@ -244,12 +314,8 @@ geometry::TriMesh reconstruct_scan(const std::string& path, const std::vector<Ei
   request.context = &sink;
   request.warning = scan_warning;
   request.mesh = scan_mesh;
-  // PCL's Poisson reconstruction keeps state in globals (its octree's splatting tables), so two
-  // scans reconstructed at once in one process corrupt each other ("NonLinearSplatOrientedPoint
-  // error", then a hang): run-batch and watch run chains in threads, so scans go one at a time.
-  static std::mutex scan_library_mutex;
-  const std::lock_guard<std::mutex> one_scan_at_a_time(scan_library_mutex);
   const int code = entry(&request);
+  for (auto& line : library_output.finish()) sink.warnings.push_back(std::move(line));
   request.error[sizeof request.error - 1] = '\0';
   if (code == 3) throw FileError(path + ": " + request.error);
   if (code != 0) throw std::runtime_error(path + ": scan reconstruction failed: " + request.error);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <sstream>
 #include <fstream>
 #include <numbers>
 #include <system_error>
@@ -116,6 +117,35 @@ std::string ply_points(const std::vector<Eigen::Vector3d>& points,
     }
   }
   return out;
+}
+
+std::string pcd_points(const std::vector<Eigen::Vector3d>& points,
+                       const std::vector<Eigen::Vector3d>& normals) {
+  const bool with_normals = !normals.empty();
+  if (with_normals && normals.size() != points.size()) {
+    throw std::logic_error("pcd_points: normals and points differ in number");
+  }
+  std::ostringstream out;
+  out << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\n";
+  out << (with_normals ? "FIELDS x y z normal_x normal_y normal_z\nSIZE 4 4 4 4 4 4\nTYPE F F F F F F\n"
+                         "COUNT 1 1 1 1 1 1\n"
+                       : "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n");
+  out << "WIDTH " << points.size() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS "
+      << points.size() << "\nDATA ascii\n";
+  out.precision(9);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    out << points[i].x() << " " << points[i].y() << " " << points[i].z();
+    if (with_normals) out << " " << normals[i].x() << " " << normals[i].y() << " " << normals[i].z();
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string xyz_points(const std::vector<Eigen::Vector3d>& points) {
+  std::ostringstream out;
+  out.precision(9);
+  for (const auto& p : points) out << p.x() << " " << p.y() << " " << p.z() << "\n";
+  return out.str();
 }
 
 std::string stl_binary(const geometry::TriMesh& mesh, const std::string& header_text) {

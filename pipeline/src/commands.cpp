@@ -1,7 +1,9 @@
 // The small commands: sample, ik, robots.
 #include "exit_code.hpp"
 
+#include "solepath/geometry/sample_scan.hpp"
 #include "solepath/geometry/sample_sole.hpp"
+#include "solepath/io/mesh_import.hpp"
 #include "solepath/io/error.hpp"
 #include "solepath/io/robot_file.hpp"
 #include "solepath/io/writers.hpp"
@@ -9,11 +11,15 @@
 #include "solepath/pipeline/commands.hpp"
 #include "solepath/pipeline/config.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 namespace solepath::pipeline {
@@ -43,6 +49,106 @@ std::vector<std::string> split_csv_line(const std::string& line) {
   return cells;
 }
 
+/// The true rim's CSV (the columns of FILE.rim.csv), each row moved by `pose`.
+std::string rim_csv(const geometry::TrueRim& rim, const Eigen::Isometry3d& pose) {
+  io::CsvWriter csv({"i", "s_mm", "x_mm", "y_mm", "z_mm", "nx", "ny", "nz", "tx", "ty", "tz"});
+  for (std::size_t i = 0; i < rim.points.size(); ++i) {
+    csv.add(i).add(rim.s[i]).add(Eigen::Vector3d(pose * rim.points[i]));
+    csv.add(Eigen::Vector3d(pose.linear() * rim.normals[i]));
+    csv.add(Eigen::Vector3d(pose.linear() * rim.tangents[i]));
+    csv.end_row();
+  }
+  return csv.text();
+}
+
+fs::path beside(const fs::path& file, const char* extension) {
+  fs::path out = file;
+  out.replace_extension(extension);
+  return out;
+}
+
+/// `sample --scan`: a synthetic scan of a sample sole (its true rim beside it, moved as the part
+/// was) or of a mesh file, and FILE.scan.json with what it holds.
+int make_sample_scan(const SampleRequest& request, const geometry::SampleOptions& options) {
+  static constexpr std::pair<std::string_view, double> kUnits[] = {
+      {"mm", 1.0}, {"cm", 10.0}, {"m", 1000.0}, {"in", 25.4}};
+  geometry::ScanOptions scan;
+  const auto unit = std::find_if(std::begin(kUnits), std::end(kUnits),
+                                 [&](const auto& u) { return u.first == request.units; });
+  std::string format = fs::path(request.out).extension().string();
+  std::transform(format.begin(), format.end(), format.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  try {
+    if (unit == std::end(kUnits)) {
+      throw std::invalid_argument("--units = " + request.units + ": must be mm, cm, m or in");
+    }
+    if (format != ".ply" && format != ".pcd" && format != ".xyz") {
+      throw std::invalid_argument("-o " + request.out + ": a scan is written as .ply, .pcd or .xyz");
+    }
+    if (request.view.size() != 3) throw std::invalid_argument("--view needs three numbers x,y,z");
+    scan.density = request.density;
+    scan.noise_mm = request.noise_mm;
+    scan.view = Eigen::Vector3d(request.view[0], request.view[1], request.view[2]);
+    scan.table_margin_mm = request.table_mm;
+    scan.stray_fraction = request.strays;
+    scan.tilt_deg = request.tilt_deg;
+    scan.unit_mm = unit->second;
+    scan.seed = request.seed;
+    scan.validate();
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "sample: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  try {
+    std::optional<geometry::SampleSole> sole;
+    std::shared_ptr<const geometry::TriMesh> mesh;
+    if (request.mesh.empty()) {
+      sole = geometry::make_sample_sole(options);
+      mesh = std::make_shared<const geometry::TriMesh>(sole->mesh);
+    } else {
+      io::ImportOptions import;
+      import.units = io::Units::mm;
+      mesh = io::import_mesh(request.mesh, import).mesh;
+    }
+    const geometry::SampleScan made = geometry::sample_scan(*mesh, scan);
+    std::vector<Eigen::Vector3d> normals;
+    if (request.normals) normals = made.normals;
+    const std::string bytes = format == ".ply"   ? io::ply_points(made.points, normals)
+                              : format == ".pcd" ? io::pcd_points(made.points, normals)
+                                                 : io::xyz_points(made.points);
+    io::write_file_atomic(request.out, bytes);
+    if (sole) io::write_file_atomic(rim_path_for(request.out), rim_csv(sole->rim, made.part_to_scan));
+    nlohmann::ordered_json pose = nlohmann::ordered_json::array();
+    for (int row = 0; row < 4; ++row) {
+      pose.push_back({made.part_to_scan.matrix()(row, 0), made.part_to_scan.matrix()(row, 1),
+                      made.part_to_scan.matrix()(row, 2), made.part_to_scan.matrix()(row, 3)});
+    }
+    const nlohmann::ordered_json info = {
+        {"source", sole ? "sample " + options.shape : fs::path(request.mesh).filename().string()},
+        {"points", made.points.size()},
+        {"surface_points", made.surface},
+        {"table_points", made.table},
+        {"stray_points", made.strays},
+        {"units", request.units},
+        {"density_per_mm2", scan.density},
+        {"noise_mm", scan.noise_mm},
+        {"view", {scan.view.x(), scan.view.y(), scan.view.z()}},
+        {"table_mm", scan.table_margin_mm},
+        {"tilt_deg", scan.tilt_deg},
+        {"seed", scan.seed},
+        {"true_rim_mm", sole ? nlohmann::ordered_json(sole->rim.length) : nlohmann::ordered_json()},
+        {"part_to_scan", pose}};
+    io::write_file_atomic(beside(request.out, ".scan.json"), info.dump(2) + "\n");
+    std::cerr << "sample: " << request.out << " (" << made.points.size() << " points: "
+              << made.surface << " on the part, " << made.table << " on the table, " << made.strays
+              << " strays; " << request.units << ")\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "sample: " << e.what() << "\n";
+    return exit_code_for(e);
+  }
+}
+
 }  // namespace
 
 int make_sample(const SampleRequest& request) {
@@ -64,7 +170,12 @@ int make_sample(const SampleRequest& request) {
     return kExitUsage;
   }
   if (request.out.empty()) {
-    std::cerr << "sample: -o FILE.stl is required\n";
+    std::cerr << "sample: -o FILE" << (request.scan ? ".ply" : ".stl") << " is required\n";
+    return kExitUsage;
+  }
+  if (request.scan) return make_sample_scan(request, options);
+  if (!request.mesh.empty()) {
+    std::cerr << "sample: --mesh is an option of --scan\n";
     return kExitUsage;
   }
   try {
@@ -72,13 +183,8 @@ int make_sample(const SampleRequest& request) {
     std::ostringstream header;
     header << "solepath sample " << options.shape << " length " << sole.length_mm << " mm";
     io::write_file_atomic(request.out, io::stl_binary(sole.mesh, header.str()));
-    io::CsvWriter csv({"i", "s_mm", "x_mm", "y_mm", "z_mm", "nx", "ny", "nz", "tx", "ty", "tz"});
-    for (std::size_t i = 0; i < sole.rim.points.size(); ++i) {
-      csv.add(i).add(sole.rim.s[i]).add(sole.rim.points[i]).add(sole.rim.normals[i]);
-      csv.add(sole.rim.tangents[i]);
-      csv.end_row();
-    }
-    io::write_file_atomic(rim_path_for(request.out), csv.text());
+    io::write_file_atomic(rim_path_for(request.out),
+                          rim_csv(sole.rim, Eigen::Isometry3d::Identity()));
     std::cerr << "sample: " << request.out << " (" << sole.mesh.triangles.size()
               << " triangles, length " << sole.length_mm << " mm, rim " << sole.rim.length
               << " mm at inset " << options.inset_mm << " mm)\n";

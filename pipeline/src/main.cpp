@@ -146,6 +146,24 @@ int main(int argc, char** argv) {
   sample_cmd->add_option("--length-mm", sample.length_mm, "heel-to-toe length, mm (0 = shape's)");
   sample_cmd->add_option("-o,--out", sample.out, "output FILE.stl (FILE.rim.csv beside it)");
   sample_cmd->add_flag("--list", sample.list, "list the shapes");
+  sample_cmd->add_flag("--scan", sample.scan,
+                       "write a synthetic scan (FILE.ply, .pcd or .xyz) instead of the mesh");
+  sample_cmd->add_option("--mesh", sample.mesh, "--scan: scan this mesh file instead of a shape");
+  sample_cmd->add_option("--density", sample.density, "--scan: points per mm^2")->capture_default_str();
+  sample_cmd->add_option("--noise-mm", sample.noise_mm, "--scan: Gaussian noise sigma, mm")
+      ->capture_default_str();
+  sample_cmd->add_option("--view", sample.view, "--scan: direction toward the scanner, x y z")
+      ->expected(3)->delimiter(',');
+  sample_cmd->add_option("--table-mm", sample.table_mm, "--scan: table margin around the part (0 = none)")
+      ->capture_default_str();
+  sample_cmd->add_option("--strays", sample.strays, "--scan: stray points, fraction of the others")
+      ->capture_default_str();
+  sample_cmd->add_option("--tilt-deg", sample.tilt_deg, "--scan: part turned about its x axis")
+      ->capture_default_str();
+  sample_cmd->add_option("--units", sample.units, "--scan: the file's unit: mm, cm, m or in")
+      ->capture_default_str();
+  sample_cmd->add_option("--seed", sample.seed, "--scan: random seed")->capture_default_str();
+  sample_cmd->add_flag("--normals", sample.normals, "--scan: write the true normals (PLY, PCD)");
 
   IkRequest ik;
   auto* ik_cmd = app.add_subcommand("ik", "all IK solutions for TCP poses (CSV in, CSV out)");

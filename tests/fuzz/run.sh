@@ -12,7 +12,7 @@ build="${SOLEPATH_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 seconds="${1:-300}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_native_readers fuzz_import fuzz_config fuzz_robot fuzz_dump_readers)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_native_readers fuzz_import fuzz_scan fuzz_config fuzz_robot fuzz_dump_readers)
 
 note() { printf 'fuzz: %s\n' "$*" >&2; }
 command -v clang++ >/dev/null || { note "clang++ is needed (apt-get install clang)"; exit 1; }
@@ -53,7 +53,7 @@ if [ ! -d "$seeds" ]; then
   final_seeds="$seeds"
   seeds="$build/seeds.partial"
   rm -rf "$seeds"
-  mkdir -p "$seeds"/{config,robot,mesh,native,dump}
+  mkdir -p "$seeds"/{config,robot,mesh,native,dump,scan}
   work="$build/seed-work"
   mkdir -p "$work"
   # Meshes: a small procedural sole as binary STL, and the run's own PLY dumps; hand-written
@@ -117,6 +117,18 @@ PY
     seed mesh 6 "$work/t.glb"; seed mesh 14 "$work/t.glb"
     seed mesh 7 "$work/t.3mf"; seed mesh 15 "$work/t.3mf"
   fi
+  # fuzz_scan: 0 = PCD, 1 = PLY, 2 = XYZ, 3 = CSV (+ 4 for units mm): small synthetic scans
+  # (sample --scan, about a thousand points) in each format, and one with normals.
+  for f in scan.pcd scan.ply scan.xyz; do
+    ASAN_OPTIONS=detect_leaks=0 "$solepath_exe" sample --shape classic --scan --density 0.02 \
+      --table-mm 10 -o "$work/$f" >/dev/null 2>&1 || true
+  done
+  ASAN_OPTIONS=detect_leaks=0 "$solepath_exe" sample --shape classic --scan --density 0.02 \
+    --table-mm 0 --normals -o "$work/normals.pcd" >/dev/null 2>&1 || true
+  [ -f "$work/scan.pcd" ] && { seed scan 0 "$work/scan.pcd"; seed scan 4 "$work/scan.pcd"; }
+  [ -f "$work/normals.pcd" ] && seed scan 0 "$work/normals.pcd"
+  [ -f "$work/scan.ply" ] && { seed scan 1 "$work/scan.ply"; seed scan 5 "$work/scan.ply"; }
+  [ -f "$work/scan.xyz" ] && { seed scan 2 "$work/scan.xyz"; seed scan 3 "$work/scan.xyz"; }
   # fuzz_config: 0 = YAML, 1 = JSON, 2 = --set lines.
   for f in "$root"/samples/*.yaml "$root"/tests/golden/*/job.yaml "$work/job.yaml"; do
     seed config 0 "$f"
@@ -138,7 +150,7 @@ PY
 fi
 
 # ---- runs ---------------------------------------------------------------------------------
-declare -A seed_dir=([fuzz_native_readers]=native [fuzz_import]=mesh [fuzz_config]=config
+declare -A seed_dir=([fuzz_native_readers]=native [fuzz_import]=mesh [fuzz_scan]=scan [fuzz_config]=config
                      [fuzz_robot]=robot [fuzz_dump_readers]=dump)
 summary="$build/fuzz-summary.txt"
 : >"$summary"

@@ -5,6 +5,7 @@
 // ways, so it neither strays nor leaves out a stretch).
 #include "pipeline/run_cli.hpp"
 #include "scan_fixtures.hpp"
+#include "solepath/geometry/sample_scan.hpp"
 #include "solepath/geometry/sample_sole.hpp"
 #include "solepath/io/writers.hpp"
 
@@ -13,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 #include <random>
+#include <regex>
 #include <sstream>
 
 namespace solepath::test {
@@ -50,6 +52,17 @@ double rim_distance(const Points& a, const Points& b) {
   for (const auto& p : a) worst = std::max(worst, distance_to_closed_polyline(b, p));
   for (const auto& p : b) worst = std::max(worst, distance_to_closed_polyline(a, p));
   return worst;
+}
+
+/// Every console line is solepath's own: a lower-case stage or command prefix (issue 17: PCL's
+/// Poisson printed "Vertex pair not in list" lines of its own).
+void expect_only_own_lines(const CliResult& r) {
+  static const std::regex own("^[a-z_-]+: .*");
+  for (const std::string* text : {&r.out, &r.err}) {
+    std::istringstream lines(*text);
+    std::string line;
+    while (std::getline(lines, line)) EXPECT_TRUE(std::regex_match(line, own)) << line;
+  }
 }
 
 constexpr const char* kJob =
@@ -92,6 +105,7 @@ class ScanImport : public ::testing::Test {
                                     extra,
                                 "scan_" + file);
     EXPECT_EQ(r.code, 0) << r.err;
+    expect_only_own_lines(r);
     if (r.code != 0) return INFINITY;
     const auto report = nlohmann::json::parse(read_file(out / "report.json"));
     EXPECT_EQ(report["input"]["kind"], "scan");
@@ -117,9 +131,20 @@ TEST_F(ScanImport, PcdRimMatchesTheCleanMesh) {
   EXPECT_LE(run_scan("scan.pcd"), tol::scan_rim_mm);
 }
 
+/// In doubles, with a few points that are finite as doubles but not as floats, or once a unit's
+/// scale is applied (issue 17: such points aborted the program in PCL's kd-tree): they are
+/// dropped with a warning and the rest is served.
 TEST_F(ScanImport, PlyPointSetRimMatchesTheCleanMesh) {
-  write(*dir_ / "scan.ply", ply_points(scan_->points));
+  Points points = scan_->points;
+  for (double big : {1e301, -1e301, 1e37, 3e38, 2e300}) points.emplace_back(big, 10, big);
+  write(*dir_ / "scan.ply", io::ply_points(points));
   EXPECT_LE(run_scan("scan.ply"), tol::scan_rim_mm);
+  const auto report = nlohmann::json::parse(read_file(*dir_ / "scan.ply_out" / "report.json"));
+  bool warned = false;
+  for (const auto& w : report["input"]["warnings"]) {
+    warned = warned || w.get<std::string>().find("5 scan points dropped") != std::string::npos;
+  }
+  EXPECT_TRUE(warned) << report["input"]["warnings"].dump();
 }
 
 /// Two different scans reconstructed at the same time in one process (run-batch's threads, as
@@ -174,6 +199,66 @@ TEST(ScanFiles, TooFewPointsOrGarbageExit3) {
     EXPECT_EQ(r.code, 3) << file << ": " << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+  }
+}
+
+/// The bad clouds of issue 17: each one line, exit 3, naming the file and the problem, quickly
+/// and without a console line that is not solepath's. (The header that lies about its count and
+/// the PLY of 1e301 coordinates are stored inputs: tests/bad_inputs/regressions.)
+TEST(ScanFiles, BadCloudsExit3InOneLine) {
+  const auto dir = scratch_dir("scan_bad_clouds");
+  std::mt19937 random(17);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  write(dir / "empty.pcd", pcd({}));
+  write(dir / "one.xyz", "1 2 3\n");
+  {
+    std::string nan;
+    for (int i = 0; i < 500; ++i) nan += "nan nan nan\n";
+    write(dir / "all_nan.xyz", nan);
+  }
+  {
+    Points huge;
+    for (int i = 0; i < 500; ++i) huge.emplace_back(1e301 * (1 + uniform(random)), 1e39, -1e300);
+    write(dir / "overflow.ply", io::ply_points(huge));
+  }
+  {
+    Points plane;  // a 250 x 100 mm sheet, exactly flat: nothing stands on it
+    for (int i = 0; i < 250; ++i) {
+      for (int j = 0; j < 100; ++j) plane.emplace_back(i, j, 5);
+    }
+    write(dir / "plane.xyz", xyz(plane));
+  }
+  {
+    Points wide;  // 10 km across, points far apart: no object in it
+    for (int i = 0; i < 3000; ++i) wide.emplace_back(1e7 * uniform(random), 1e7 * uniform(random), 50 * uniform(random));
+    write(dir / "ten_km.xyz", xyz(wide));
+  }
+  {
+    geometry::SampleOptions sample;
+    sample.triangles = 4000;
+    const geometry::SampleSole sole = geometry::make_sample_sole(sample);
+    geometry::ScanOptions options;
+    options.density = 0.5;
+    options.table_margin_mm = 0;
+    geometry::SampleScan scan = geometry::sample_scan(sole.mesh, options);
+    const std::size_t one = scan.points.size();
+    for (std::size_t i = 0; i < one; ++i) scan.points.push_back(scan.points[i] + Eigen::Vector3d(0, 150, 0));
+    write(dir / "two_soles.xyz", xyz(scan.points));
+  }
+  const std::pair<const char*, const char*> cases[] = {
+      {"empty.pcd", "no points"},         {"one.xyz", "only 1 usable points"},
+      {"all_nan.xyz", "only 0 usable"},   {"overflow.ply", "usable points (of 500"},
+      {"plane.xyz", "one plane"},         {"ten_km.xyz", "no unit explains"},
+      {"two_soles.xyz", "two soles side by side"}};
+  for (const auto& [file, words] : cases) {
+    const CliResult r = run_cli("run '" + (dir / file).string() + "' -o '" +
+                                    (dir / (std::string(file) + "_out")).string() + "'",
+                                std::string("scan_bad_cloud_") + file);
+    EXPECT_EQ(r.code, 3) << file << ": " << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(words), std::string::npos) << file << ": " << r.err;
+    expect_only_own_lines(r);
   }
 }
 

@@ -40,6 +40,12 @@ std::string ply_mesh(const geometry::TriMesh& mesh);
 std::string ply_points(const std::vector<Eigen::Vector3d>& points,
                        const std::vector<Eigen::Vector3d>& normals = {});
 
+/// Point sets for scans in the file's own unit: PCD 0.7 ASCII (FIELDS x y z, and normal_x
+/// normal_y normal_z when normals are given), and XYZ text (x y z per line).
+std::string pcd_points(const std::vector<Eigen::Vector3d>& points,
+                       const std::vector<Eigen::Vector3d>& normals = {});
+std::string xyz_points(const std::vector<Eigen::Vector3d>& points);
+
 /// Binary STL (float32, as the format defines).
 std::string stl_binary(const geometry::TriMesh& mesh, const std::string& header_text);
 

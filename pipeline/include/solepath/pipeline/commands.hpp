@@ -95,6 +95,18 @@ struct SampleRequest {
   double length_mm = 0;
   std::string out;
   bool list = false;
+  // --scan: a synthetic scan of the sole (or of --mesh FILE) instead of its mesh; docs/samples.md.
+  bool scan = false;
+  std::string mesh;              ///< scan this mesh file instead of a sample shape
+  double density = 3;            ///< points per mm^2
+  double noise_mm = 0.2;
+  std::vector<double> view{0, 0, 1};
+  double table_mm = 30;          ///< table margin around the part; 0 = no table
+  double strays = 0.005;         ///< fraction of stray points
+  double tilt_deg = 0;
+  std::string units = "mm";      ///< mm, cm, m or in
+  unsigned seed = 1;
+  bool normals = false;          ///< write the true normals beside the points (PLY, PCD)
 };
 int make_sample(const SampleRequest& request);
 
