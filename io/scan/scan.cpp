@@ -323,6 +323,7 @@ struct Segmented {
   double size_mm = 0;             ///< largest extent of the object's axis-aligned box
   std::size_t similar_clusters = 1;  ///< clusters of at least half the largest's points
   std::size_t second_points = 0;  ///< points of the second largest cluster
+  std::size_t voxel_points = 0;   ///< the cloud after the voxel grid
   bool only_floor = false;        ///< a floor was found and too little stands on it
 };
 
@@ -373,6 +374,7 @@ Cloud::Ptr voxel_average(const Cloud& cloud, double leaf) {
 Segmented segment(const Cloud& cloud_mm, const solepath_scan_request& r) {
   Segmented out;
   const Cloud::Ptr voxels = voxel_average(cloud_mm, r.voxel_mm);
+  out.voxel_points = voxels->size();
   if (voxels->size() < kMinPoints) {
     out.object = voxels;
     return out;
@@ -477,6 +479,46 @@ Segmented segment(const Cloud& cloud_mm, const solepath_scan_request& r) {
   return out;
 }
 
+/// The cloud's point spacing and noise, from up to 4000 of its points (mm): the spacing is the
+/// median distance to the nearest neighbour; the noise is from planes fitted to each sampled
+/// point's 16 nearest neighbours: each fit's residual variance s^2 = sum r^2 / (k - 3) estimates
+/// sigma^2 (a plane has 3 degrees of freedom), and the median of s^2 over the points, divided by
+/// the median of chi^2_(k-3) / (k-3) (0.9496 for k = 16), estimates it robustly - edges, folds
+/// and strays only widen the tail the median ignores.
+void estimate_spacing_and_noise(const Cloud& cloud_mm, double& spacing_mm, double& noise_mm) {
+  spacing_mm = noise_mm = 0;
+  if (cloud_mm.size() < 20) return;
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(cloud_mm.makeShared());
+  constexpr int k = 16;
+  constexpr double kMedianChi2Over13 = 0.9496;  // median of chi^2_13 / 13, Wilson-Hilferty
+  const std::size_t step = std::max<std::size_t>(1, cloud_mm.size() / 4000);
+  std::vector<int> index(k + 1);
+  std::vector<float> distance2(k + 1);
+  std::vector<double> nearest, variance;
+  for (std::size_t i = 0; i < cloud_mm.size(); i += step) {
+    if (tree.nearestKSearch(cloud_mm[i], k + 1, index, distance2) < k + 1) continue;
+    nearest.push_back(std::sqrt(static_cast<double>(distance2[1])));  // [0] is the point itself
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int j = 1; j <= k; ++j) mean += cloud_mm[static_cast<std::size_t>(index[j])].getVector3fMap().cast<double>();
+    mean /= k;
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (int j = 1; j <= k; ++j) {
+      const Eigen::Vector3d d = cloud_mm[static_cast<std::size_t>(index[j])].getVector3fMap().cast<double>() - mean;
+      cov += d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov, Eigen::EigenvaluesOnly);
+    variance.push_back(std::max(solver.eigenvalues()[0], 0.0) / (k - 3));
+  }
+  if (nearest.empty()) return;
+  auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  spacing_mm = median(nearest);
+  noise_mm = std::sqrt(median(variance) / kMedianChi2Over13);
+}
+
 /// Smoothed points with normals turned outward. A scanner over a floor sees faces that look up
 /// (the top) or sideways (the walls): normals within 60 deg of the floor's normal are turned up,
 /// the others away from the centre of their slab across the object's long axis (10 mm slabs),
@@ -554,6 +596,22 @@ CloudNormals::Ptr smooth_with_normals(const Cloud::Ptr& object, const Eigen::Vec
     if (n.dot(away) < 0) p.getNormalVector3fMap() *= -1;
   }
   return out;
+}
+
+/// A step's cloud to the caller's dumps (mm, back where the file put it), when it asked for them.
+void send_cloud(solepath_scan_request& r, const char* name, const Cloud& cloud,
+                const CloudNormals* normals, const Eigen::Vector3d& offset_mm) {
+  if (!r.cloud) return;
+  std::vector<double> xyz, n;
+  xyz.reserve(3 * cloud.size());
+  for (const auto& p : cloud.points) {
+    xyz.insert(xyz.end(), {p.x + offset_mm.x(), p.y + offset_mm.y(), p.z + offset_mm.z()});
+  }
+  if (normals) {
+    n.reserve(3 * normals->size());
+    for (const auto& p : normals->points) n.insert(n.end(), {p.normal_x, p.normal_y, p.normal_z});
+  }
+  r.cloud(r.context, name, xyz.data(), normals ? n.data() : nullptr, cloud.size());
 }
 
 /// The mesh to the caller, back where the file put it (`offset_mm`: the cloud's origin in mm).
@@ -704,6 +762,7 @@ int reconstruct(solepath_scan_request& r) {
   Eigen::Vector3d origin;  // file units; the float cloud is relative to it
   std::size_t unusable = 0;
   Cloud::Ptr cloud = to_float_cloud(read, origin, unusable);
+  r.points_unusable = unusable;
   if (unusable > 0) {
     warn(std::to_string(unusable) + " scan points dropped: coordinates not finite, or beyond " +
          number(kFarthestFromMedian) + " file units from the cloud's median");
@@ -720,6 +779,7 @@ int reconstruct(solepath_scan_request& r) {
     sor.setStddevMulThresh(r.outlier_std);
     auto kept = Cloud::Ptr(new Cloud);
     sor.filter(*kept);
+    r.points_outliers = cloud->size() - kept->size();
     if (kept->size() < cloud->size()) {
       warn(std::to_string(cloud->size() - kept->size()) + " outlier points removed (of " +
            std::to_string(cloud->size()) + ")");
@@ -764,6 +824,18 @@ int reconstruct(solepath_scan_request& r) {
                         " % of the largest's points); scan one sole at a time");
   }
   refuse_flat(*chosen.object, chosen.up.isZero(), r);
+  r.points_voxels = chosen.voxel_points;
+  r.points_floor = chosen.floor_points;
+  r.points_strays = chosen.stray_points;
+  r.points_other_clusters = chosen.other_points;
+  {
+    Cloud scaled = *cloud;
+    const auto scale = static_cast<float>(r.unit_scales[unit]);
+    for (auto& p : scaled.points) p.getVector3fMap() *= scale;
+    estimate_spacing_and_noise(scaled, r.spacing_mm, r.noise_mm);
+  }
+  const Eigen::Vector3d offset_mm = origin * r.unit_scales[unit];
+  send_cloud(r, "object", *chosen.object, nullptr, offset_mm);
   if (chosen.up.isZero()) {
     warn("scan: no floor plane found under the object; nothing removed as floor");
   } else {
@@ -780,6 +852,11 @@ int reconstruct(solepath_scan_request& r) {
 
   const CloudNormals::Ptr points = smooth_with_normals(chosen.object, chosen.up, r);
   if (points->size() < kMinPoints) throw ScanFileError("too few points left after smoothing");
+  {
+    Cloud positions;
+    pcl::copyPointCloud(*points, positions);
+    send_cloud(r, "cleaned", positions, points.get(), offset_mm);
+  }
   if (r.surface == SOLEPATH_SCAN_POISSON) {
     const bool closed = !chosen.up.isZero();
     if (closed) {
@@ -791,9 +868,9 @@ int reconstruct(solepath_scan_request& r) {
     const pcl::PolygonMesh mesh = poisson_surface(points, r, closed, trimmed);
     warn("scan: Poisson surface, " + std::to_string(trimmed) +
          " triangles away from the data trimmed");
-    deliver(mesh, origin * r.unit_scales[unit], r);
+    deliver(mesh, offset_mm, r);
   } else {
-    deliver(greedy_surface(points, r), origin * r.unit_scales[unit], r);
+    deliver(greedy_surface(points, r), offset_mm, r);
   }
   return 0;
 }

@@ -16,7 +16,7 @@
 extern "C" {
 #endif
 
-#define SOLEPATH_SCAN_ABI 1
+#define SOLEPATH_SCAN_ABI 2
 #define SOLEPATH_SCAN_ENTRY "solepath_scan_reconstruct"
 
 enum solepath_scan_surface { SOLEPATH_SCAN_GREEDY = 0, SOLEPATH_SCAN_POISSON = 1 };
@@ -54,11 +54,23 @@ typedef struct solepath_scan_request {
   void (*warning)(void* context, const char* text);
   void (*mesh)(void* context, const double* xyz, size_t vertex_count, const int32_t* triangles,
                size_t triangle_count);
+  /* Optional (may be NULL): the clouds of the steps, mm, for the dumps - "object" (the points
+   * kept as the sole, no normals) and "cleaned" (after moving least squares, with normals). */
+  void (*cloud)(void* context, const char* name, const double* xyz, const double* normals,
+                size_t count);
 
   /* Out. */
   int unit_chosen;       /* index into unit_scales */
   size_t points_read;    /* points in the input */
   size_t points_kept;    /* points of the object that went into the surface */
+  size_t points_unusable;  /* not finite, or too far from the median for float arithmetic */
+  size_t points_outliers;  /* removed by the statistical outlier filter */
+  size_t points_voxels;    /* the cloud after the voxel grid, at the chosen unit */
+  size_t points_floor;     /* removed as the floor (and what lies under it) */
+  size_t points_strays;    /* lonely points near the object removed */
+  size_t points_other_clusters; /* points of the clusters other than the sole */
+  double noise_mm;       /* noise estimate: sigma of the points off local planes, mm */
+  double spacing_mm;     /* median distance from a point to its nearest neighbour, mm */
   double size_found;     /* largest extent of the object, mm, at the chosen unit (or, on a units
                             failure, in file units at the first candidate's cleaning) */
   char error[512];       /* one line when the call fails */

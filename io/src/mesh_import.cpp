@@ -177,7 +177,23 @@ std::string find_scan_library() {
 struct ScanSink {
   geometry::TriMesh mesh;
   std::vector<std::string> warnings;
+  std::vector<ScanCloud> clouds;
 };
+
+void scan_cloud(void* context, const char* name, const double* xyz, const double* normals,
+                std::size_t count) {
+  ScanCloud cloud;
+  cloud.name = name;
+  cloud.points.resize(count);
+  for (std::size_t i = 0; i < count; ++i) cloud.points[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+  if (normals) {
+    cloud.normals.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      cloud.normals[i] = {normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]};
+    }
+  }
+  static_cast<ScanSink*>(context)->clouds.push_back(std::move(cloud));
+}
 
 void scan_warning(void* context, const char* text) {
   static_cast<ScanSink*>(context)->warnings.emplace_back(text);
@@ -314,6 +330,7 @@ geometry::TriMesh reconstruct_scan(const std::string& path, const std::vector<Ei
   request.context = &sink;
   request.warning = scan_warning;
   request.mesh = scan_mesh;
+  request.cloud = scan_cloud;
   const int code = entry(&request);
   for (auto& line : library_output.finish()) sink.warnings.push_back(std::move(line));
   request.error[sizeof request.error - 1] = '\0';
@@ -324,6 +341,21 @@ geometry::TriMesh reconstruct_scan(const std::string& path, const std::vector<Ei
   result.reader = "pcl";
   result.faces_in_file = static_cast<int>(std::min<std::size_t>(request.points_read, 0x7FFFFFFF));
   result.scan_points_kept = static_cast<int>(std::min<std::size_t>(request.points_kept, 0x7FFFFFFF));
+  auto count = [](std::size_t n) { return static_cast<long long>(n); };
+  result.scan.points_read = count(request.points_read);
+  result.scan.unusable = count(request.points_unusable);
+  result.scan.outliers = count(request.points_outliers);
+  result.scan.voxel_points = count(request.points_voxels);
+  result.scan.floor = count(request.points_floor);
+  result.scan.strays = count(request.points_strays);
+  result.scan.other_clusters = count(request.points_other_clusters);
+  result.scan.kept = count(request.points_kept);
+  result.scan.noise_mm = request.noise_mm;
+  result.scan.spacing_mm = request.spacing_mm;
+  result.scan.voxel_mm = options.scan_voxel_mm;
+  result.scan.smooth_mm = options.scan_smooth_mm;
+  result.scan.cluster_mm = options.scan_cluster_mm;
+  result.scan_clouds = std::move(sink.clouds);
   result.units = names.at(static_cast<std::size_t>(request.unit_chosen));
   result.scale_to_mm = scales.at(static_cast<std::size_t>(request.unit_chosen));
   std::ostringstream why;

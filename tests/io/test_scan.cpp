@@ -7,12 +7,14 @@
 #include "scan_fixtures.hpp"
 #include "solepath/geometry/sample_scan.hpp"
 #include "solepath/geometry/sample_sole.hpp"
+#include "solepath/io/mesh_import.hpp"
 #include "solepath/io/writers.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cstring>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <regex>
 #include <sstream>
@@ -199,6 +201,44 @@ TEST(ScanFiles, TooFewPointsOrGarbageExit3) {
     EXPECT_EQ(r.code, 3) << file << ": " << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+  }
+}
+
+/// The noise and spacing import reports (report.json input.scan) against the generator's known
+/// sigma and density: for points uniform by area at density rho, the distance to the nearest
+/// neighbour has P(R > r) = exp(-rho pi r^2), so its median is sqrt(ln 2 / (pi rho)).
+/// (A coarse Poisson depth: the estimates come before the surface, which is not scored here.)
+TEST(ScanStatistics, NoiseAndSpacingMatchTheGenerator) {
+  const auto dir = scratch_dir("scan_statistics");
+  geometry::SampleOptions sample;
+  sample.shape = "classic";
+  sample.triangles = 4000;
+  const geometry::SampleSole sole = geometry::make_sample_sole(sample);
+  io::ImportOptions import;
+  import.scan_poisson_depth = 5;
+  import.scan_smooth_mm = 0;  // normals only: the cheapest fit
+  struct Case {
+    double density, sigma;
+  };
+  for (const Case c : {Case{0.5, 0.0}, Case{0.5, 0.2}, Case{0.5, 0.5}}) {
+    geometry::ScanOptions options;
+    options.density = c.density;
+    options.noise_mm = c.sigma;
+    options.table_margin_mm = 10;
+    options.stray_fraction = 0;
+    const auto file = dir / ("scan_" + std::to_string(c.sigma) + ".ply");
+    write(file, io::ply_points(geometry::sample_scan(sole.mesh, options).points));
+    const io::ImportedMesh m = io::import_mesh(file.string(), import);
+    if (c.sigma == 0) {
+      const double expected = std::sqrt(std::log(2.0) / (std::numbers::pi * c.density));
+      EXPECT_NEAR(m.scan.spacing_mm, expected, 0.1 * expected);
+      EXPECT_LT(m.scan.noise_mm, 0.05);
+    } else {
+      EXPECT_NEAR(m.scan.noise_mm, c.sigma, 0.1 * c.sigma) << "density " << c.density;
+    }
+    EXPECT_EQ(m.scan.points_read, static_cast<long long>(m.faces_in_file));
+    EXPECT_GT(m.scan.floor, 0);
+    EXPECT_EQ(m.scan_clouds.size(), 2u);
   }
 }
 

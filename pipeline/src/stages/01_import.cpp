@@ -4,6 +4,8 @@
 #include "saved_state.hpp"
 #include "solepath/io/error.hpp"
 
+#include <algorithm>
+
 namespace solepath::pipeline {
 
 namespace {
@@ -22,6 +24,50 @@ Json checks_json(const io::MeshChecks& c) {
           {"holes", c.holes},
           {"open_edges", c.open_edges},
           {"non_manifold_edges", c.non_manifold_edges}};
+}
+
+/// A scan's cleaning counts and radii (report.json input.scan, and the saved state).
+Json scan_json(const io::ScanStats& s) {
+  return {{"points_read", s.points_read},
+          {"removed", {{"unusable", s.unusable},
+                       {"outliers", s.outliers},
+                       {"voxel_grid", std::max(0LL, s.points_read - s.unusable - s.outliers - s.voxel_points)},
+                       {"floor", s.floor},
+                       {"strays", s.strays},
+                       {"other_clusters", s.other_clusters}}},
+          {"points_kept", s.kept},
+          {"noise_mm", number(s.noise_mm)},
+          {"spacing_mm", number(s.spacing_mm)},
+          {"radii_mm", {{"voxel", number(s.voxel_mm)}, {"smooth", number(s.smooth_mm)},
+                        {"cluster", number(s.cluster_mm)}}}};
+}
+
+io::ScanStats read_scan(const Json& j, const fs::path& dir) {
+  auto section = [&](const char* key) -> const Json& {
+    const auto it = j.find(key);
+    if (it == j.end() || !it->is_object()) {
+      throw io::FileError((dir / "stage.json").string() + ": state.scan." + key +
+                          " is missing or not a mapping");
+    }
+    return *it;
+  };
+  io::ScanStats s;
+  s.points_read = read<long long>(j, "points_read", dir);
+  const Json& removed = section("removed");
+  s.unusable = read<long long>(removed, "unusable", dir);
+  s.outliers = read<long long>(removed, "outliers", dir);
+  s.voxel_points = s.points_read - s.unusable - s.outliers - read<long long>(removed, "voxel_grid", dir);
+  s.floor = read<long long>(removed, "floor", dir);
+  s.strays = read<long long>(removed, "strays", dir);
+  s.other_clusters = read<long long>(removed, "other_clusters", dir);
+  s.kept = read<long long>(j, "points_kept", dir);
+  s.noise_mm = get_number(j, "noise_mm", dir);
+  s.spacing_mm = get_number(j, "spacing_mm", dir);
+  const Json& radii = section("radii_mm");
+  s.voxel_mm = get_number(radii, "voxel", dir);
+  s.smooth_mm = get_number(radii, "smooth", dir);
+  s.cluster_mm = get_number(radii, "cluster", dir);
+  return s;
 }
 
 io::MeshChecks read_checks(const Json& state, const fs::path& dir) {
@@ -70,11 +116,19 @@ class ImportStage final : public Stage {
                                           {"sha256", m.sha256},
                                           {"checks", checks_json(m.checks)},
                                           {"warnings", m.warnings}};
-    if (m.kind == "scan")
+    if (m.kind == "scan") {
       state.report[names::kInputSection]["scan_points_kept"] = m.scan_points_kept;
+      state.report[names::kInputSection]["scan"] = scan_json(m.scan);
+    }
     summary = state.report[names::kInputSection];
     summary["path"] = fs::path(m.path).filename().string();  // no absolute paths
-    if (!dir.empty()) io::write_file_atomic(dir / "mesh.ply", io::ply_mesh(*m.mesh));
+    if (!dir.empty()) {
+      io::write_file_atomic(dir / "mesh.ply", io::ply_mesh(*m.mesh));
+      // A scan's steps (not in the saved state: run-stage never needs them to go on).
+      for (const auto& cloud : m.scan_clouds) {
+        io::write_file_atomic(dir / ("scan_" + cloud.name + ".ply"), io::ply_points(cloud.points, cloud.normals));
+      }
+    }
     return summary;
   }
 
@@ -95,6 +149,7 @@ class ImportStage final : public Stage {
              {"scan_points_kept", m.scan_points_kept},
              {"checks", checks_json(m.checks)},
              {"mesh_file", "mesh.ply"}};
+    if (m.kind == "scan") state["scan"] = scan_json(m.scan);
     write_if_missing(dir / "mesh.ply", [&] { return io::ply_mesh(*m.mesh); });
     return true;
   }
@@ -122,6 +177,7 @@ class ImportStage final : public Stage {
     m.faces_in_file = static_cast<int>(read<long long>(state, "faces_in_file", dir));
     m.scan_points_kept = static_cast<int>(read<long long>(state, "scan_points_kept", dir));
     m.checks = read_checks(state, dir);
+    if (state.contains("scan")) m.scan = read_scan(state["scan"], dir);
   }
 
   void show(const ChainState& state, ReportData& page) const override { page.add(state.imported); }

@@ -83,6 +83,22 @@ struct MeshChecks {
   int non_manifold_edges = 0;   ///< edges with three faces or more
 };
 
+/// Scans: what each cleaning step removed and what the data say about themselves (report.json
+/// `input.scan`; docs/stages/import.md).
+struct ScanStats {
+  long long points_read = 0, unusable = 0, outliers = 0, voxel_points = 0, floor = 0,
+            strays = 0, other_clusters = 0, kept = 0;
+  double noise_mm = 0;    ///< estimated sigma of the points off the surface
+  double spacing_mm = 0;  ///< median nearest-neighbour distance of the cleaned cloud
+  double voxel_mm = 0, smooth_mm = 0, cluster_mm = 0;  ///< the radii used
+};
+
+/// A step's point cloud for the dumps (mm, mesh frame); normals empty or one per point.
+struct ScanCloud {
+  std::string name;
+  std::vector<Eigen::Vector3d> points, normals;
+};
+
 struct ImportedMesh {
   std::shared_ptr<const geometry::TriMesh> mesh;        ///< mesh frame, mm
   std::shared_ptr<const geometry::RayCaster> caster;    ///< over `mesh`
@@ -96,6 +112,8 @@ struct ImportedMesh {
   std::string sha256;         ///< of the file's bytes
   int faces_in_file = 0;      ///< faces as the file has them (scans: points read)
   int scan_points_kept = 0;   ///< scans: points of the sole that went into the surface
+  ScanStats scan;             ///< scans only
+  std::vector<ScanCloud> scan_clouds;  ///< scans: "object" and "cleaned", for the dumps only
   int removed_triangles = 0;  ///< degenerate and duplicate faces dropped
   MeshChecks checks;
   std::vector<std::string> warnings;
