@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <future>
@@ -176,7 +177,23 @@ std::string find_scan_library() {
 struct ScanSink {
   geometry::TriMesh mesh;
   std::vector<std::string> warnings;
+  std::vector<ScanCloud> clouds;
 };
+
+void scan_cloud(void* context, const char* name, const double* xyz, const double* normals,
+                std::size_t count) {
+  ScanCloud cloud;
+  cloud.name = name;
+  cloud.points.resize(count);
+  for (std::size_t i = 0; i < count; ++i) cloud.points[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+  if (normals) {
+    cloud.normals.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      cloud.normals[i] = {normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]};
+    }
+  }
+  static_cast<ScanSink*>(context)->clouds.push_back(std::move(cloud));
+}
 
 void scan_warning(void* context, const char* text) {
   static_cast<ScanSink*>(context)->warnings.emplace_back(text);
@@ -195,11 +212,80 @@ void scan_mesh(void* context, const double* xyz, std::size_t vertex_count,
   }
 }
 
+/// What the scan library's own code prints while it runs - PCL's Poisson printf()s ("Vertex pair
+/// not in list"), PCL and VTK warnings - goes to a temporary file instead of the console, and from
+/// there into the import's warnings (report.json): every console line stays solepath's own.
+/// File descriptors are process-wide, so a line another thread prints in that time (run-batch)
+/// lands there too; scans run one at a time (below), so that is at most one scan's duration.
+class LibraryOutputCapture {
+ public:
+  LibraryOutputCapture() {
+    std::fflush(nullptr);
+    file_ = std::tmpfile();
+    if (!file_) return;
+    saved_out_ = ::dup(STDOUT_FILENO);
+    saved_err_ = ::dup(STDERR_FILENO);
+    if (saved_out_ < 0 || saved_err_ < 0) {
+      restore();
+      return;
+    }
+    ::dup2(::fileno(file_), STDOUT_FILENO);
+    ::dup2(::fileno(file_), STDERR_FILENO);
+  }
+  LibraryOutputCapture(const LibraryOutputCapture&) = delete;
+  LibraryOutputCapture& operator=(const LibraryOutputCapture&) = delete;
+  ~LibraryOutputCapture() { restore(); }
+
+  /// Ends the capture; the lines printed, as warnings (the first few, then how many more).
+  std::vector<std::string> finish() {
+    std::fflush(nullptr);
+    restore();
+    std::vector<std::string> lines;
+    if (!file_) return lines;
+    std::rewind(file_);
+    constexpr std::size_t kShown = 10;
+    std::size_t total = 0;
+    char buffer[512];
+    std::string line;
+    while (std::fgets(buffer, sizeof buffer, file_)) {
+      line += buffer;
+      if (line.back() != '\n' && !std::feof(file_)) continue;
+      while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+      if (!line.empty() && ++total <= kShown) {
+        std::replace(line.begin(), line.end(), '\t', ' ');
+        lines.push_back("scan library printed: " + line.substr(0, 300));
+      }
+      line.clear();
+    }
+    if (total > kShown) {
+      lines.push_back("scan library printed " + std::to_string(total - kShown) + " more lines");
+    }
+    std::fclose(file_);
+    file_ = nullptr;
+    return lines;
+  }
+
+ private:
+  void restore() {
+    if (saved_out_ >= 0) ::dup2(saved_out_, STDOUT_FILENO), ::close(saved_out_);
+    if (saved_err_ >= 0) ::dup2(saved_err_, STDERR_FILENO), ::close(saved_err_);
+    saved_out_ = saved_err_ = -1;
+  }
+  std::FILE* file_ = nullptr;
+  int saved_out_ = -1, saved_err_ = -1;
+};
+
 /// Reconstructs a surface from a scan (the file itself, or `points` already read). The mesh
 /// comes back in mm; `result` gets the units and the counts.
 geometry::TriMesh reconstruct_scan(const std::string& path, const std::vector<Eigen::Vector3d>* points,
                                    const ImportOptions& options, ImportedMesh& result) {
   const std::string library = find_scan_library();
+  // PCL's Poisson reconstruction keeps state in globals (its octree's splatting tables), so two
+  // scans reconstructed at once in one process corrupt each other ("NonLinearSplatOrientedPoint
+  // error", then a hang): run-batch and watch run chains in threads, so scans go one at a time.
+  static std::mutex scan_library_mutex;
+  const std::lock_guard<std::mutex> one_scan_at_a_time(scan_library_mutex);
+  LibraryOutputCapture library_output;  // from loading on: VTK may print as it starts
   void* handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) throw std::runtime_error("cannot load " + library + ": " + dlerror());
   // The library stays loaded: PCL and VTK are not written to be unloaded, and a second scan in
@@ -244,12 +330,9 @@ geometry::TriMesh reconstruct_scan(const std::string& path, const std::vector<Ei
   request.context = &sink;
   request.warning = scan_warning;
   request.mesh = scan_mesh;
-  // PCL's Poisson reconstruction keeps state in globals (its octree's splatting tables), so two
-  // scans reconstructed at once in one process corrupt each other ("NonLinearSplatOrientedPoint
-  // error", then a hang): run-batch and watch run chains in threads, so scans go one at a time.
-  static std::mutex scan_library_mutex;
-  const std::lock_guard<std::mutex> one_scan_at_a_time(scan_library_mutex);
+  request.cloud = scan_cloud;
   const int code = entry(&request);
+  for (auto& line : library_output.finish()) sink.warnings.push_back(std::move(line));
   request.error[sizeof request.error - 1] = '\0';
   if (code == 3) throw FileError(path + ": " + request.error);
   if (code != 0) throw std::runtime_error(path + ": scan reconstruction failed: " + request.error);
@@ -258,6 +341,21 @@ geometry::TriMesh reconstruct_scan(const std::string& path, const std::vector<Ei
   result.reader = "pcl";
   result.faces_in_file = static_cast<int>(std::min<std::size_t>(request.points_read, 0x7FFFFFFF));
   result.scan_points_kept = static_cast<int>(std::min<std::size_t>(request.points_kept, 0x7FFFFFFF));
+  auto count = [](std::size_t n) { return static_cast<long long>(n); };
+  result.scan.points_read = count(request.points_read);
+  result.scan.unusable = count(request.points_unusable);
+  result.scan.outliers = count(request.points_outliers);
+  result.scan.voxel_points = count(request.points_voxels);
+  result.scan.floor = count(request.points_floor);
+  result.scan.strays = count(request.points_strays);
+  result.scan.other_clusters = count(request.points_other_clusters);
+  result.scan.kept = count(request.points_kept);
+  result.scan.noise_mm = request.noise_mm;
+  result.scan.spacing_mm = request.spacing_mm;
+  result.scan.voxel_mm = options.scan_voxel_mm;
+  result.scan.smooth_mm = options.scan_smooth_mm;
+  result.scan.cluster_mm = options.scan_cluster_mm;
+  result.scan_clouds = std::move(sink.clouds);
   result.units = names.at(static_cast<std::size_t>(request.unit_chosen));
   result.scale_to_mm = scales.at(static_cast<std::size_t>(request.unit_chosen));
   std::ostringstream why;
