@@ -233,6 +233,58 @@ void lean_away(const RimPath& path, const std::vector<Eigen::Vector3d>& tcp,
   }
 }
 
+// ---- the cone of axes ik may choose from (tolerance_deg) ---------------------------------------
+
+// The cone is sampled on rings at these fractions of the tolerance, kConeDirections directions
+// each, round the nominal axis: 1 + 2 x 6 = 13 axes, so ik's state per point is 13 axes x its
+// spin samples x 8 configurations. Each next ring is turned by half a direction, so that the
+// outer ring fills the gaps of the inner one.
+constexpr std::array<double, 2> kConeRings{0.5, 1.0};
+constexpr int kConeDirections = 6;
+
+/// The candidate axes of one point: the nominal axis `a` (unit, out of the surface) and the
+/// rings round it, leaning toward directions measured from `along` (the path's direction, square
+/// to the axis), each labelled with whether the gun's body clears the sole there. Where none
+/// clears, the smallest lean that does (clearing_lean, beyond the tolerance) is offered instead.
+std::vector<AxisCandidate> cone_candidates(const FramesOptions& o, const Eigen::Vector3d& a,
+                                           const Eigen::Vector3d& along, const Eigen::Vector3d& tcp,
+                                           const Eigen::Vector3d& normal, const RayCaster* sole,
+                                           bool& beyond) {
+  const bool test_body = sole && o.body_radius_mm > 0 && o.body_length_mm > 0;
+  const Eigen::Vector3d across = a.cross(along);
+  std::vector<AxisCandidate> out;
+  auto add = [&](const Eigen::Vector3d& rotation_vector) {
+    AxisCandidate c;
+    const double angle = rotation_vector.norm();
+    if (angle > 0) c.lean = Eigen::AngleAxisd(angle, rotation_vector / angle).toRotationMatrix();
+    c.lean_deg = angle / kDeg;
+    c.body_clear = !test_body || !body_meets_sole(*sole, o, tcp, c.lean * a);
+    out.push_back(c);
+  };
+  add(Eigen::Vector3d::Zero());
+  for (std::size_t r = 0; r < kConeRings.size(); ++r) {
+    const double lean = kConeRings[r] * o.tolerance_deg * kDeg;
+    for (int k = 0; k < kConeDirections; ++k) {
+      const double t = 2 * std::numbers::pi * (k + 0.5 * double(r)) / kConeDirections;
+      const Eigen::Vector3d towards = std::cos(t) * along + std::sin(t) * across;
+      add(lean * a.cross(towards));
+    }
+  }
+  beyond = std::none_of(out.begin(), out.end(), [](const AxisCandidate& c) { return c.body_clear; });
+  if (beyond) {
+    // clearing_lean's direction is the middle of the widest arc of directions that clear, which
+    // may fall between two of its samples: lean further that way until the body clears.
+    const Eigen::Vector3d more = clearing_lean(*sole, o, tcp, a, normal);
+    for (double lean = more.norm(); !more.isZero() && lean <= kMaxLeanDeg * kDeg + 1e-9;
+         lean += kLeanStepDeg * kDeg) {
+      add(lean * more.normalized());
+      if (out.back().body_clear) break;
+      out.pop_back();
+    }
+  }
+  return out;
+}
+
 ToolPath surface_frames(const RimPath& path, const SoleFrame& frame, const FramesOptions& options,
                         const RayCaster* sole) {
   ToolPath out;
@@ -273,7 +325,23 @@ ToolPath surface_frames(const RimPath& path, const SoleFrame& frame, const Frame
     T_mesh_tcp.translation() = path.points[i] + options.standoff_mm * path.normals[i];
     out.max_normal_error_deg = std::max(out.max_normal_error_deg, angle_deg(z, -path.normals[i]));
     out.T_part_tcp.push_back(T_sole_mesh * T_mesh_tcp);
+    if (options.tolerance_deg > 0) {
+      // The cone round the pose's own axis (lead and tilt included), in the mesh frame, then
+      // its leans turned into the part frame.
+      const Eigen::Vector3d a = -T_mesh_tcp.linear().col(2);
+      Eigen::Vector3d along = path.tangents[i] - path.tangents[i].dot(a) * a;
+      along = along.norm() > 1e-9 ? along.normalized() : a.unitOrthogonal();
+      bool beyond = false;
+      std::vector<AxisCandidate> cone = cone_candidates(
+          options, a, along, T_mesh_tcp.translation(), path.normals[i], sole, beyond);
+      for (AxisCandidate& c : cone) {
+        c.lean = T_sole_mesh.linear() * c.lean * T_sole_mesh.linear().transpose();
+      }
+      if (beyond) ++out.beyond_tolerance_points;
+      out.candidates.push_back(std::move(cone));
+    }
   }
+  out.tolerance_deg = options.tolerance_deg;
   return out;
 }
 

@@ -23,7 +23,9 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <set>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "arm.hpp"
@@ -53,7 +55,20 @@ constexpr double kWindingPenalty = 1e3;
 constexpr int kSmoothingPasses = 32;
 
 // Back pointer of a dead state.
-constexpr std::int8_t kDead = -128;
+constexpr std::int16_t kDead = -1;
+
+// The search lets a joint move this many times max_step_deg between input poses (at most half
+// a turn); larger steps of the route are then checked at intermediate poses (solve_ik). Six:
+// the tool axis may turn 60 deg between two rim points 4 mm apart (a tread's lug wall) with the
+// default 10 deg, and the step's cost keeps such moves to where the part asks for them.
+constexpr double kSearchStepFactor = 6;
+// Halving a step of continuous motion about halves the joints' largest change; a jump (a branch
+// change) keeps it. A halving that leaves more than this fraction is taken for a jump.
+constexpr double kShrinkRatio = 0.75;
+// At most this many intermediate poses per step, and this many searches again without the
+// transitions the intermediate poses refused.
+constexpr int kMaxSubdivision = 256;
+constexpr int kMaxResearches = 24;
 
 // Whole-turn shifts m with [low + 2 pi m, high + 2 pi m] inside [lower, upper].
 struct TurnRange {
@@ -82,8 +97,11 @@ struct Problem {
   int n = 0;                 // poses
   bool free_spin = false;
   int samples = 1;           // spin samples per pose (1 when the spin is fixed)
-  int states = 8;            // per pose: state = 8 * spin sample + configuration
-  double max_step = 0;       // rad
+  int choices = 1;           // axis choices per pose (the most any pose has)
+  // Per pose: state = 8 * (samples * axis choice + spin sample) + configuration.
+  int states = 8;
+  double max_step = 0;       // rad, between checked poses
+  double search_step = 0;    // rad, between input poses in the search
   double margin = 0;         // wrist margin, rad
   bool closes = false;       // a closed loop of two or more poses
   bool cross_wrist = false;  // no wrist margin: a branch may pass the wrist singularity
@@ -91,25 +109,85 @@ struct Problem {
   std::vector<Eigen::Isometry3d> T_base_tcp{};
   detail::SpinGrid grid{};
   std::array<bool, 6> wide{};  // joints with a turn or more of range (detail::wide_joint)
+  // Per pose and axis choice (index i * choices + c): the lean as a rotation in the base frame,
+  // its angle, and whether the choice exists (poses with fewer choices are padded).
+  std::vector<Eigen::Matrix3d> lean;
+  std::vector<double> lean_rad;
+  std::vector<char> has_choice;
+  bool any_choice_list = false;  // axis choices were given (else only the poses themselves)
+  // Per step into pose i (the closing step into pose 0): the weight of each joint's squared
+  // step, 1 + rate_weight * (speed / (chord * max_speed))^2.
+  std::vector<Joints> step_weight;
+  // Transitions refused at intermediate poses: (pose, state before, state) of the step into
+  // pose (pose 0: the closing step), and the search skips them.
+  std::set<std::tuple<int, int, int>> refused;
 
-  /// The IK solutions of pose i turned to spin sample k.
-  std::array<Joints, 8> solutions(int i, int k) const {
-    return inverse_kinematics(robot, grid.pose(i, k) * T_tcp_flange);
+  static int state(int samples, int c, int k, int s) { return 8 * (samples * c + k) + s; }
+  int choice_of(int st) const { return st / 8 / samples; }
+  int spin_of(int st) const { return st / 8 % samples; }
+
+  /// Pose i turned to spin sample k and axis choice c, base frame.
+  Eigen::Isometry3d pose(int i, int c, int k) const {
+    Eigen::Isometry3d T = grid.pose(i, k);
+    T.linear() = lean[std::size_t(i) * choices + c] * T.linear();
+    return T;
   }
-  /// The clearance term of a state's cost.
-  double state_cost(const detail::Candidate& c) const {
-    return options.clearance_weight * (1 - c.clearance) * (1 - c.clearance);
+  /// The IK solutions of that pose.
+  std::array<Joints, 8> solutions(int i, int c, int k) const {
+    return inverse_kinematics(robot, pose(i, c, k) * T_tcp_flange);
+  }
+  bool choice_exists(int i, int c) const { return has_choice[std::size_t(i) * choices + c]; }
+  /// The clearance and lean terms of a state's cost.
+  double state_cost(const detail::Candidate& cand, int i, int c) const {
+    const double l = lean_rad[std::size_t(i) * choices + c];
+    return options.clearance_weight * (1 - cand.clearance) * (1 - cand.clearance) +
+           options.lean_weight * l * l;
   }
 };
 
+/// The process speed the joint rates are judged at: the speed asked for, or with a sample time
+/// the loop's length over the poses' intervals (0: unknown, no rate term).
+double judged_speed(const IkOptions& options, const std::vector<Eigen::Isometry3d>& T, bool closes) {
+  if (options.speed_mm_s > 0) return options.speed_mm_s;
+  if (!(options.sample_time_s > 0) || T.size() < 2) return 0;
+  double length = 0;
+  for (std::size_t i = 1; i < T.size(); ++i) {
+    length += (T[i].translation() - T[i - 1].translation()).norm();
+  }
+  if (closes) length += (T.front().translation() - T.back().translation()).norm();
+  return length / (double(closes ? T.size() : T.size() - 1) * options.sample_time_s);
+}
+
 Problem make_problem(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Robot& robot,
-                     const Cell& cell, const IkOptions& options, Spin spin) {
+                     const Cell& cell, const IkOptions& options, Spin spin,
+                     const std::vector<std::vector<AxisChoice>>& axes) {
   Problem p{.robot = robot, .cell = cell, .options = options};
   p.n = int(T_part_tcp.size());
   p.free_spin = spin == Spin::free;
   p.samples = p.free_spin ? options.spin_samples : 1;
-  p.states = p.samples * 8;
+  p.any_choice_list = !axes.empty();
+  if (p.any_choice_list && int(axes.size()) != p.n) {
+    throw std::invalid_argument("axis choices for " + std::to_string(axes.size()) + " of " +
+                                std::to_string(p.n) + " poses");
+  }
+  p.choices = 1;
+  for (const auto& list : axes) p.choices = std::max(p.choices, int(list.size()));
+  p.states = p.samples * p.choices * 8;
   p.max_step = options.max_step_deg / kRadToDeg;
+  p.search_step = std::min(kPi, kSearchStepFactor * p.max_step);
+  const Eigen::Matrix3d R_base_part = cell.T_base_part.linear();
+  p.lean.assign(std::size_t(p.n) * p.choices, Eigen::Matrix3d::Identity());
+  p.lean_rad.assign(p.lean.size(), 0.0);
+  p.has_choice.assign(p.lean.size(), p.any_choice_list ? 0 : 1);
+  for (int i = 0; p.any_choice_list && i < p.n; ++i) {
+    for (std::size_t c = 0; c < axes[i].size(); ++c) {
+      const std::size_t at = std::size_t(i) * p.choices + c;
+      // A lean about the TCP in the part frame, as seen from the base.
+      p.lean[at] = R_base_part * axes[i][c].lean * R_base_part.transpose();
+      p.lean_rad[at] = axes[i][c].lean_rad;
+      p.has_choice[at] = 1;
+    }
+  }
   p.margin = options.wrist_margin_deg / kRadToDeg;
   p.closes = options.closed && p.n > 1;
   p.cross_wrist = options.wrist_margin_deg == 0;
@@ -118,6 +196,18 @@ Problem make_problem(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Rob
   for (int i = 0; i < p.n; ++i) p.T_base_tcp[i] = cell.T_base_part * T_part_tcp[i];
   p.grid = detail::make_grid(p.T_base_tcp, p.samples, p.closes);
   for (int j = 0; j < 6; ++j) p.wide[j] = detail::wide_joint(robot, j);
+  const double speed = judged_speed(options, p.T_base_tcp, p.closes);
+  p.step_weight.assign(p.n, Joints{1, 1, 1, 1, 1, 1});
+  for (int i = 0; i < p.n && speed > 0 && options.rate_weight > 0; ++i) {
+    const int before = (i + p.n - 1) % p.n;
+    const double chord = (p.T_base_tcp[i].translation() - p.T_base_tcp[before].translation()).norm();
+    if (!(chord > 0)) continue;
+    for (int j = 0; j < 6; ++j) {
+      if (!(robot.max_speed[j] > 0)) continue;
+      const double per_rad = speed / (chord * robot.max_speed[j]);  // rate ratio per rad of step
+      p.step_weight[i][j] = 1 + options.rate_weight * per_rad * per_rad;
+    }
+  }
   return p;
 }
 
@@ -151,9 +241,9 @@ class LayeredSearch {
   const std::vector<int>& failing() const { return failing_; }
   const std::vector<Label>& last_labels() const { return labels_; }
   const detail::Candidate& start_candidate(int state) const { return first_[state]; }
-  /// Back pointer of `state` at pose i: (spin sample step + 1) + 3 * (wrist partner taken), or
-  /// kDead.
-  std::int8_t back(int i, int state) const {
+  /// Back pointer of `state` at pose i: (spin sample step + 1) + 3 * (wrist partner taken) +
+  /// 6 * (axis choice before), or kDead.
+  std::int16_t back(int i, int state) const {
     return back_[std::size_t(i) * problem_.states + state];
   }
   /// The last pose configuration s reached (-1: none).
@@ -171,7 +261,7 @@ class LayeredSearch {
   const Problem& problem_;
   std::vector<detail::Candidate> first_, previous_, current_;
   std::vector<Label> labels_, next_labels_;
-  std::vector<std::int8_t> back_;
+  std::vector<std::int16_t> back_;
   std::vector<int> failing_;  // poses no state serves
   // Per configuration: the last pose it reached, and why it got no further.
   std::array<int, 8> last_alive_;
@@ -212,11 +302,18 @@ void LayeredSearch::run(const std::vector<char>* allowed_start) {
 
 bool LayeredSearch::judge_layer(int i) {
   bool any_ok = false;
-  for (int k = 0; k < problem_.samples; ++k) {
-    const auto solutions = problem_.solutions(i, k);
-    for (int s = 0; s < 8; ++s) {
-      current_[8 * k + s] = detail::judge(problem_.robot, solutions[s], problem_.margin);
-      any_ok = any_ok || current_[8 * k + s].ok;
+  for (int c = 0; c < problem_.choices; ++c) {
+    for (int k = 0; k < problem_.samples; ++k) {
+      const int first = Problem::state(problem_.samples, c, k, 0);
+      if (!problem_.choice_exists(i, c)) {
+        for (int s = 0; s < 8; ++s) current_[first + s] = detail::Candidate{};
+        continue;
+      }
+      const auto solutions = problem_.solutions(i, c, k);
+      for (int s = 0; s < 8; ++s) {
+        current_[first + s] = detail::judge(problem_.robot, solutions[s], problem_.margin);
+        any_ok = any_ok || current_[first + s].ok;
+      }
     }
   }
   return any_ok;
@@ -227,7 +324,7 @@ void LayeredSearch::start(const std::vector<char>* allowed_start) {
     const detail::Candidate& c = current_[st];
     if (!c.ok || (allowed_start && !(*allowed_start)[st])) continue;
     Label& l = labels_[st];
-    l.cost = problem_.state_cost(c);
+    l.cost = problem_.state_cost(c, 0, problem_.choice_of(st));
     l.origin = st;
     l.u = l.low = l.high = c.value;
     back_[st] = 0;
@@ -240,40 +337,44 @@ void LayeredSearch::advance(int i) {
   // Locals, not members, in the hot loop: stores into the labels cannot change them.
   const Robot& robot = problem_.robot;
   const std::array<bool, 6> wide = problem_.wide;
-  const int N = problem_.samples, states = problem_.states;
-  const double max_step = problem_.max_step;
+  const int N = problem_.samples, states = problem_.states, C = problem_.choices;
+  const double max_step = problem_.search_step;
+  const Joints weight = problem_.step_weight[i];
+  const bool any_refused = !problem_.refused.empty();
   std::array<bool, 8> alive{};
   std::array<double, 8> needed;
   needed.fill(kInfinity);
   std::array<int, 8> needed_joint{};
   std::array<int, 8> range_joint;
   range_joint.fill(-1);
-  for (int k = 0; k < N; ++k) {
-    // Predecessors: the same spin sample and its neighbours (once each for small N).
+  for (int st = 0; st < states; ++st) {
+    const int s = st % 8, k = problem_.spin_of(st), a = problem_.choice_of(st);
+    // Predecessors: any axis choice, at the same spin sample and its neighbours (once each for
+    // small N).
     const int from[3] = {k, (k + N - 1) % N, (k + 1) % N};
     const int count = N == 1 ? 1 : (N == 2 ? 2 : 3);
     // Without a wrist margin a branch may pass the wrist singularity itself, where the
     // no-flip and flip solutions meet: the wrist partner (s ^ 1) is then a predecessor too.
     const int partners = problem_.cross_wrist ? 2 : 1;
-    for (int s = 0; s < 8; ++s) {
-      const int st = 8 * k + s;
+    {
       Label& best = next_labels_[st];
       best.cost = kInfinity;
       const detail::Candidate& c = current_[st];
       if (!c.ok) continue;
-      const double state_cost = problem_.state_cost(c);
-      for (int e = 0; e < count * partners; ++e) {
-        const int p = e % count, w = e / count;
-        const int pst = 8 * from[p] + (s ^ w);
+      const double state_cost = problem_.state_cost(c, i, a);
+      for (int e = 0; e < count * partners * C; ++e) {
+        const int p = e % count, w = e / count % partners, b = e / (count * partners);
+        const int pst = Problem::state(N, b, from[p], s ^ w);
         const Label& l = labels_[pst];
         if (l.cost == kInfinity) continue;
+        if (any_refused && problem_.refused.count({i, pst, st})) continue;
         const Joints& v0 = previous_[pst].value;
         double cost = l.cost + state_cost, worst = 0;
         int worst_joint = 0;
         Joints d;
         for (int j = 0; j < 6; ++j) {
           d[j] = joint_step(wide[j], c.value[j], v0[j]);
-          cost += d[j] * d[j];
+          cost += weight[j] * d[j] * d[j];
           if (std::abs(d[j]) > worst) {
             worst = std::abs(d[j]);
             worst_joint = j;
@@ -305,7 +406,7 @@ void LayeredSearch::advance(int i) {
         candidate.origin = l.origin;
         best = candidate;
         const int dk = from[p] == k ? 0 : (from[p] == (k + 1) % N ? 1 : -1);
-        back_[std::size_t(i) * states + st] = std::int8_t(dk + 1 + 3 * w);
+        back_[std::size_t(i) * states + st] = std::int16_t(dk + 1 + 3 * w + 6 * b);
         alive[s] = true;
       }
     }
@@ -334,7 +435,8 @@ struct Closing {
 };
 
 Closing close_loop(const Robot& robot, const std::array<bool, 6>& wide, const Label& last,
-                   const Joints& start, double max_step, bool allow_winding) {
+                   const Joints& start, double max_step, bool allow_winding,
+                   const Joints& weight) {
   Closing c;
   bool wound = false;
   for (int j = 0; j < 6; ++j) {
@@ -359,7 +461,7 @@ Closing close_loop(const Robot& robot, const std::array<bool, 6>& wide, const La
       c.step = std::abs(d);
       c.step_joint = j;
     }
-    c.cost += d * d;
+    c.cost += weight[j] * d * d;
   }
   c.ok = c.step <= max_step;
   if (wound) c.cost += kWindingPenalty;
@@ -399,15 +501,17 @@ void Ends::select(const Problem& problem, const LayeredSearch& search) {
   branches = {};
   open_end.fill(-1);
   for (int s = 0; s < 8; ++s) {
-    for (int k = 0; k < problem.samples; ++k) {
-      const int st = 8 * k + s;
+    for (int ck = 0; ck < problem.samples * problem.choices; ++ck) {
+      const int st = 8 * ck + s;
       const Label& l = labels[st];
       if (l.cost == kInfinity) continue;
       Closing closing;
       closing.ok = true;
       if (problem.closes) {
         const Joints& start = search.start_candidate(l.origin).value;
-        closing = close_loop(problem.robot, problem.wide, l, start, problem.max_step, true);
+        closing = close_loop(problem.robot, problem.wide, l, start, problem.search_step, true,
+                             problem.step_weight[0]);
+        if (closing.ok && problem.refused.count({0, st, l.origin})) closing.ok = false;
         if (!closing.ok) {
           if (closing.step < closing_needed) {
             closing_needed = closing.step;
@@ -440,6 +544,7 @@ std::vector<char> Ends::start_states(const Problem& problem, const LayeredSearch
 struct Route {
   std::vector<Joints> q;
   std::vector<int> spin_sample;
+  std::vector<int> choice;  // axis choice per pose
   std::vector<int> config;  // configuration per pose (changes only across the wrist singularity)
   std::array<int, 6> turns{};
   double min_clearance = 0;
@@ -474,18 +579,21 @@ Route rebuild_route(const Problem& problem, const LayeredSearch& search, const B
   const Robot& robot = problem.robot;
   Route route;
   route.spin_sample.assign(n, 0);
+  route.choice.assign(n, 0);
   route.config.assign(n, s);
-  int k = branch.end_state / 8, config = s;
+  int k = problem.spin_of(branch.end_state), c = problem.choice_of(branch.end_state), config = s;
   for (int i = n - 1; i >= 0; --i) {
     route.spin_sample[i] = k;
+    route.choice[i] = c;
     route.config[i] = config;
-    const int code = search.back(i, 8 * k + config);
+    const int code = search.back(i, Problem::state(N, c, k, config));
     k = (k + code % 3 - 1 + N) % N;
-    config ^= code / 3;
+    config ^= code / 3 % 2;
+    c = code / 6;
   }
   std::vector<Joints> u(n);
   for (int i = 0; i < n; ++i) {
-    const auto solutions = problem.solutions(i, route.spin_sample[i]);
+    const auto solutions = problem.solutions(i, route.choice[i], route.spin_sample[i]);
     const Joints v = detail::judge(robot, solutions[route.config[i]], problem.margin).value;
     if (i == 0) {
       u[0] = v;
@@ -535,12 +643,12 @@ std::vector<Joints> smoothed_route(const Problem& problem,
       q[i][j] = problem.wide[j] ? reference[j] + detail::wrap_near(c.value[j] - reference[j])
                                 : c.value[j];
       if (q[i][j] < robot.lower[j] || q[i][j] > robot.upper[j]) return {};
-      if (i > 0 && std::abs(q[i][j] - q[i - 1][j]) > problem.max_step) return {};
+      if (i > 0 && std::abs(q[i][j] - q[i - 1][j]) > problem.search_step) return {};
     }
   }
   if (problem.closes) {
     for (int j = 0; j < 6; ++j) {
-      if (std::abs(q[0][j] + kTurn * route.turns[j] - q[n - 1][j]) > problem.max_step) return {};
+      if (std::abs(q[0][j] + kTurn * route.turns[j] - q[n - 1][j]) > problem.search_step) return {};
     }
   }
   return q;
@@ -583,8 +691,14 @@ PoseFailure explain_unreachable_pose(const Problem& problem, int i) {
   double least_violation = kInfinity, violation_value = 0;
   int violation_solution = -1, violation_joint = -1;
   double best_wrist = -1;
-  for (int k = 0; k < problem.samples; ++k) {
-    const auto solutions = problem.solutions(i, k);
+  PoseFailure f;
+  f.pose = i;
+  bool any_choice = false;
+  for (int ck = 0; ck < problem.samples * problem.choices; ++ck) {
+    const int c = ck / problem.samples, k = ck % problem.samples;
+    if (!problem.choice_exists(i, c)) continue;
+    any_choice = true;
+    const auto solutions = problem.solutions(i, c, k);
     for (int s = 0; s < 8; ++s) {
       const detail::Candidate c = detail::judge(robot, solutions[s], problem.margin);
       if (!c.valid) continue;
@@ -611,9 +725,9 @@ PoseFailure explain_unreachable_pose(const Problem& problem, int i) {
       }
     }
   }
-  PoseFailure f;
-  f.pose = i;
-  if (!any_valid) {
+  if (!any_choice) {
+    f.reason = IkFailureReason::no_axis;
+  } else if (!any_valid) {
     f.reason = IkFailureReason::out_of_reach;
   } else if (!any_in_limits) {
     f.reason = IkFailureReason::joint_limits;
@@ -671,8 +785,134 @@ IkFailureInfo failure_of(const Problem& problem) {
   IkFailureInfo info;
   info.pose_count = problem.n;
   info.max_step_deg = problem.options.max_step_deg;
+  info.search_step_deg = problem.search_step * kRadToDeg;
   info.wrist_margin_rad = problem.margin;
   return info;
+}
+
+// ---- the motion between the route's poses, checked at intermediate poses ----------------------
+
+/// The pose a controller's linear move passes at fraction t from a to b: position on the chord,
+/// rotation by slerp of the whole frame.
+Eigen::Isometry3d interpolated(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double t) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = (1 - t) * a.translation() + t * b.translation();
+  T.linear() = Eigen::Quaterniond(a.linear()).slerp(t, Eigen::Quaterniond(b.linear()))
+                   .toRotationMatrix();
+  return T;
+}
+
+/// The intermediate poses of one step of the route, or why there are none.
+struct Subdivision {
+  bool ok = false;
+  std::vector<Eigen::Isometry3d> T;  // the poses between the two ends, in order
+  std::vector<Joints> q;
+  double max_step = 0;               // rad, between checked poses, the ends included
+};
+
+/// The move from (Ta, qa) to (Tb, qb) checked at m - 1 poses evenly spaced in t, each solved on
+/// configuration `config` (or `other`, where the branch may pass the wrist singularity) and
+/// turned to follow its predecessor; not ok when a pose has no usable solution there or a joint
+/// of a turn or more of range leaves it.
+Subdivision sample_move(const Problem& p, const Eigen::Isometry3d& Ta, const Eigen::Isometry3d& Tb,
+                        const Joints& qa, const Joints& qb, int config, int other, int m) {
+  Subdivision out;
+  Joints previous = qa;
+  for (int k = 1; k <= m; ++k) {
+    Joints q = qb;
+    if (k < m) {
+      const Eigen::Isometry3d T = interpolated(Ta, Tb, double(k) / m);
+      const auto solutions = inverse_kinematics(p.robot, T * p.T_tcp_flange);
+      double best = kInfinity;
+      for (int s : {config, other}) {
+        const detail::Candidate c = detail::judge(p.robot, solutions[s], p.margin);
+        if (!c.ok) continue;
+        Joints v;
+        double worst = 0;
+        for (int j = 0; j < 6; ++j) {
+          v[j] = previous[j] + joint_step(p.wide[j], c.value[j], previous[j]);
+          worst = std::max(worst, std::abs(v[j] - previous[j]));
+        }
+        if (worst < best) {
+          best = worst;
+          q = v;
+        }
+      }
+      if (best == kInfinity) return out;
+      for (int j = 0; j < 6; ++j) {
+        if (p.wide[j] && (q[j] < p.robot.lower[j] || q[j] > p.robot.upper[j])) return out;
+      }
+      out.T.push_back(T);
+      out.q.push_back(q);
+    }
+    for (int j = 0; j < 6; ++j) out.max_step = std::max(out.max_step, std::abs(q[j] - previous[j]));
+    previous = q;
+  }
+  out.ok = true;
+  return out;
+}
+
+/// The move from (Ta, qa) to (Tb, qb), halved until no joint moves more than max_step between
+/// checked poses. A halving that leaves the largest step at more than kShrinkRatio of what it
+/// was is a jump of the solution, not motion: refused, like a pose without a usable solution.
+Subdivision subdivide(const Problem& p, const Eigen::Isometry3d& Ta, const Eigen::Isometry3d& Tb,
+                      const Joints& qa, const Joints& qb, int config, int other) {
+  double step = 0;
+  for (int j = 0; j < 6; ++j) step = std::max(step, std::abs(qb[j] - qa[j]));
+  int m = std::max(2, int(std::ceil(step / p.max_step - 1e-9)));
+  for (; m <= kMaxSubdivision; m *= 2) {
+    Subdivision d = sample_move(p, Ta, Tb, qa, qb, config, other, m);
+    if (!d.ok || d.max_step <= p.max_step + 1e-12) return d;
+    if (d.max_step > kShrinkRatio * step) return {};
+    step = d.max_step;
+  }
+  return {};
+}
+
+/// The route with its intermediate poses: per step larger than max_step, the poses between.
+struct Expanded {
+  bool ok = true;
+  int refused_pose = -1;  // when not ok: the step into this pose (0: the closing step)
+  std::vector<Eigen::Isometry3d> T;
+  std::vector<Joints> q;
+  std::vector<int> input_pose;
+  double max_step = 0;
+};
+
+Expanded expand_route(const Problem& p, const Route& route,
+                      const std::vector<Eigen::Isometry3d>& poses) {
+  Expanded e;
+  const int n = p.n;
+  const int steps = p.closes ? n : n - 1;
+  for (int i = 0; i < n; ++i) {
+    e.T.push_back(poses[i]);
+    e.q.push_back(route.q[i]);
+    e.input_pose.push_back(i);
+    if (i >= steps) break;
+    const int next = (i + 1) % n;
+    Joints qb = route.q[next];
+    if (next == 0) {
+      for (int j = 0; j < 6; ++j) qb[j] += kTurn * route.turns[j];
+    }
+    double step = 0;
+    for (int j = 0; j < 6; ++j) step = std::max(step, std::abs(qb[j] - route.q[i][j]));
+    if (step <= p.max_step + 1e-12) {
+      e.max_step = std::max(e.max_step, step);
+      continue;
+    }
+    const Subdivision d =
+        subdivide(p, poses[i], poses[next], route.q[i], qb, route.config[i], route.config[next]);
+    if (!d.ok) {
+      e.ok = false;
+      e.refused_pose = next;
+      return e;
+    }
+    e.max_step = std::max(e.max_step, d.max_step);
+    e.T.insert(e.T.end(), d.T.begin(), d.T.end());
+    e.q.insert(e.q.end(), d.q.begin(), d.q.end());
+    e.input_pose.insert(e.input_pose.end(), d.T.size(), -1);
+  }
+  return e;
 }
 
 // ---- the whole search -------------------------------------------------------------------------
@@ -680,8 +920,10 @@ IkFailureInfo failure_of(const Problem& problem) {
 class BranchSearch {
  public:
   BranchSearch(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Robot& robot,
-               const Cell& cell, const IkOptions& options, Spin spin)
-      : problem_(make_problem(T_part_tcp, robot, cell, options, spin)), search_(problem_) {}
+               const Cell& cell, const IkOptions& options, Spin spin,
+               const std::vector<std::vector<AxisChoice>>& axes)
+      : problem_(make_problem(T_part_tcp, robot, cell, options, spin, axes)),
+        search_(problem_) {}
 
   /// The path of the best route; throws IkFailure when there is none.
   JointPath solve();
@@ -693,7 +935,10 @@ class BranchSearch {
   /// The route's poses with their spins, and with a free spin its spins smoothed along the path
   /// when the smoothed route is still valid and no less smooth (then `route` takes its joints).
   std::vector<Eigen::Isometry3d> route_poses(Route& route) const;
-  JointPath joint_path(Route& route, std::vector<Eigen::Isometry3d> poses) const;
+  JointPath joint_path(const Route& route, Expanded expanded) const;
+  /// One search (two passes on a loop whose cheapest ends do not close) and its best route;
+  /// throws IkFailure when no configuration serves every pose.
+  Route search_route();
 
   Problem problem_;
   LayeredSearch search_;
@@ -701,6 +946,30 @@ class BranchSearch {
 };
 
 JointPath BranchSearch::solve() {
+  for (int attempt = 0;; ++attempt) {
+    Route route = search_route();
+    std::vector<Eigen::Isometry3d> poses = route_poses(route);
+    Expanded expanded = expand_route(problem_, route, poses);
+    if (expanded.ok) return joint_path(route, std::move(expanded));
+    // The move into refused_pose jumps or leaves the limits between its poses: search again
+    // without that transition.
+    const int to = expanded.refused_pose, from = (to + problem_.n - 1) % problem_.n;
+    const auto state_at = [&](int i) {
+      return Problem::state(problem_.samples, route.choice[i], route.spin_sample[i],
+                            route.config[i]);
+    };
+    if (attempt == kMaxResearches) {
+      IkFailureInfo info = failure_of(problem_);
+      info.branch_end.reason = IkFailureReason::discontinuous;
+      info.branch_end.pose = to;
+      info.branch_end.configuration = route.config[from];
+      throw IkFailure(std::move(info));
+    }
+    problem_.refused.insert({to, state_at(from), state_at(to)});
+  }
+}
+
+Route BranchSearch::search_route() {
   search_.run(nullptr);
   if (!search_.failing().empty()) {
     IkFailureInfo info = failure_of(problem_);
@@ -728,8 +997,7 @@ JointPath BranchSearch::solve() {
     info.branch_end = explain_branch_end(problem_, search_, ends_);
     throw IkFailure(std::move(info));
   }
-  std::vector<Eigen::Isometry3d> poses = route_poses(*route);
-  return joint_path(*route, std::move(poses));
+  return std::move(*route);
 }
 
 std::optional<Route> BranchSearch::best_route() const {
@@ -753,7 +1021,7 @@ std::optional<Route> BranchSearch::best_route() const {
 std::vector<Eigen::Isometry3d> BranchSearch::route_poses(Route& route) const {
   const int n = problem_.n;
   std::vector<Eigen::Isometry3d> poses(n);
-  for (int i = 0; i < n; ++i) poses[i] = problem_.grid.pose(i, route.spin_sample[i]);
+  for (int i = 0; i < n; ++i) poses[i] = problem_.pose(i, route.choice[i], route.spin_sample[i]);
   if (!(problem_.free_spin && problem_.options.smooth_spin && n > 2)) return poses;
   std::vector<Eigen::Isometry3d> smooth_poses = smoothed_spins(poses, problem_.closes);
   std::vector<Joints> q = smoothed_route(problem_, smooth_poses, route);
@@ -766,33 +1034,61 @@ std::vector<Eigen::Isometry3d> BranchSearch::route_poses(Route& route) const {
   return smooth_poses;
 }
 
-JointPath BranchSearch::joint_path(Route& route, std::vector<Eigen::Isometry3d> poses) const {
+JointPath BranchSearch::joint_path(const Route& route, Expanded expanded) const {
   const Robot& robot = problem_.robot;
   const int n = problem_.n;
   const int start_config = route.config[0];
   JointPath path;
-  path.q = std::move(route.q);
-  path.T_base_tcp = std::move(poses);
+  path.q = std::move(expanded.q);
+  path.T_base_tcp = std::move(expanded.T);
+  path.input_pose = std::move(expanded.input_pose);
   path.branch = start_config;
   path.branch_name = configuration_name(start_config);
   path.reachable = n;
   path.unreachable = 0;
-  path.max_joint_step_deg = route.max_step * kRadToDeg;
-  path.min_clearance = route.min_clearance;
+  path.max_joint_step_deg = expanded.max_step * kRadToDeg;
+  path.min_clearance = route_min_clearance(robot, path.q);
   path.closing_turns = route.turns;
   path.min_wrist_angle_deg = kInfinity;
-  path.spin.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Matrix3d& R_in = problem_.T_base_tcp[i].linear();
-    const Eigen::Vector3d x = path.T_base_tcp[i].linear().col(0);
-    path.spin[i] = std::atan2(x.dot(R_in.col(1)), x.dot(R_in.col(0)));
+  path.axis_choice = route.choice;
+  const std::size_t poses = path.q.size();
+  path.spin.resize(poses);
+  path.lean.resize(poses);
+  std::vector<double> input_leans;
+  for (std::size_t r = 0; r < poses; ++r) {
+    // The nominal frame this pose was made from: the input pose, or at an added pose the input
+    // poses on either side interpolated like the pose itself.
+    Eigen::Isometry3d nominal;
+    const int input = path.input_pose[r];
+    if (input >= 0) {
+      nominal = problem_.T_base_tcp[input];
+    } else {
+      std::size_t a = r, b = r;
+      while (path.input_pose[a] < 0) --a;
+      while (b < poses && path.input_pose[b] < 0) ++b;
+      const int before = path.input_pose[a];
+      const int after = b < poses ? path.input_pose[b] : 0;
+      nominal = interpolated(problem_.T_base_tcp[before], problem_.T_base_tcp[after],
+                             double(r - a) / double(b - a));
+      ++path.added_poses;
+    }
+    const Eigen::Matrix3d& R_in = nominal.linear();
+    const Eigen::Matrix3d& R = path.T_base_tcp[r].linear();
+    path.spin[r] = std::atan2(R.col(0).dot(R_in.col(1)), R.col(0).dot(R_in.col(0)));
+    path.lean[r] = std::atan2(R.col(2).cross(R_in.col(2)).norm(), R.col(2).dot(R_in.col(2)));
+    if (input >= 0) input_leans.push_back(path.lean[r]);
+    path.max_lean_deg = std::max(path.max_lean_deg, path.lean[r] * kRadToDeg);
     const Eigen::Isometry3d T_fk =
-        forward_kinematics(robot, path.q[i]) * problem_.cell.T_flange_tcp;
+        forward_kinematics(robot, path.q[r]) * problem_.cell.T_flange_tcp;
     path.max_fk_error_mm = std::max(path.max_fk_error_mm,
-                                    (T_fk.translation() - path.T_base_tcp[i].translation()).norm());
-    const double q5 = std::abs(wrap_angle(path.q[i][4] * robot.signs[4] - robot.offsets[4]));
+                                    (T_fk.translation() - path.T_base_tcp[r].translation()).norm());
+    const double q5 = std::abs(wrap_angle(path.q[r][4] * robot.signs[4] - robot.offsets[4]));
     path.min_wrist_angle_deg = std::min(path.min_wrist_angle_deg, q5 * kRadToDeg);
   }
+  // The 95th percentile by the nearest rank.
+  std::sort(input_leans.begin(), input_leans.end());
+  const std::size_t rank = std::size_t(std::ceil(0.95 * double(input_leans.size())));
+  path.p95_lean_deg = input_leans[std::max<std::size_t>(rank, 1) - 1] * kRadToDeg;
   return path;
 }
 
@@ -801,11 +1097,19 @@ JointPath BranchSearch::joint_path(Route& route, std::vector<Eigen::Isometry3d> 
 void IkOptions::validate() const { options::check_fields(*this); }
 
 JointPath solve_ik(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Robot& robot,
-                   const Cell& cell, const IkOptions& options, Spin spin) {
+                   const Cell& cell, const IkOptions& options, Spin spin,
+                   const std::vector<std::vector<AxisChoice>>& axes) {
   options.validate();
   robot.validate();
   if (T_part_tcp.empty()) throw std::runtime_error("no poses to solve");
-  return BranchSearch(T_part_tcp, robot, cell, options, spin).solve();
+  return BranchSearch(T_part_tcp, robot, cell, options, spin, axes).solve();
+}
+
+std::vector<int> input_poses_of(const JointPath& path) {
+  if (!path.input_pose.empty()) return path.input_pose;
+  std::vector<int> poses(path.q.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) poses[i] = int(i);
+  return poses;
 }
 
 }  // namespace solepath::kinematics

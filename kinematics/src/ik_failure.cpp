@@ -40,6 +40,7 @@ std::string unreachable_kind(IkFailureReason reason) {
   switch (reason) {
     case IkFailureReason::out_of_reach: return "out of reach";
     case IkFailureReason::joint_limits: return "joint limits";
+    case IkFailureReason::no_axis: return "gun body";
     default: return "wrist singularity";
   }
 }
@@ -53,6 +54,8 @@ std::string unreachable_details(const PoseFailure& f, const IkFailureInfo& info)
              std::to_string(f.joint + 1) + " at " + number(f.joint_rad * kRadToDeg) +
              " deg, range " + number(f.lower_rad * kRadToDeg) + ".." +
              number(f.upper_rad * kRadToDeg) + " deg";
+    case IkFailureReason::no_axis:
+      return "every tool axis within the tolerance makes the gun's body meet the part";
     default:
       return "the best solution inside the limits has its wrist " +
              number(f.wrist_rad * kRadToDeg) + " deg from it, wrist_margin_deg = " +
@@ -93,19 +96,31 @@ std::string unreachable_message(const IkFailureInfo& info) {
   return message;
 }
 
+// "60 deg, 6 x max_step_deg = 10": the step the search allows between input poses.
+std::string search_bound(const IkFailureInfo& info) {
+  return number(info.search_step_deg) + " deg, " +
+         number(info.max_step_deg > 0 ? info.search_step_deg / info.max_step_deg : 0) +
+         " x max_step_deg = " + number(info.max_step_deg);
+}
+
 std::string closing_message(const IkFailureInfo& info) {
   const PoseFailure& f = info.branch_end;
   return "closing the loop from pose " + std::to_string(f.pose) +
          " back to pose 0 fails on every continuous branch: the smallest closing step moves "
          "joint " +
          std::to_string(f.joint + 1) + " by " + number(f.step_rad * kRadToDeg) +
-         " deg (max_step_deg = " + number(info.max_step_deg) + ") or leaves its range";
+         " deg (the search allows " + search_bound(info) + ") or leaves its range";
 }
 
 std::string branch_end_message(const IkFailureInfo& info) {
   const PoseFailure& f = info.branch_end;
   std::string why;
   switch (f.reason) {
+    case IkFailureReason::discontinuous:
+      return "the move into pose " + std::to_string(f.pose) + " (of " +
+             std::to_string(info.pose_count) +
+             ") jumps on every continuous branch tried: halving the step does not shrink the "
+             "joints' change (a branch change, or the wrist singularity on the way)";
     case IkFailureReason::joint_range:
       why = "joint limits: joint " + std::to_string(f.joint + 1) +
             " would have to sweep beyond its range to get there";
@@ -113,7 +128,7 @@ std::string branch_end_message(const IkFailureInfo& info) {
     case IkFailureReason::step_too_large:
       why = "step: every continuation inside the limits moves joint " +
             std::to_string(f.joint + 1) + " by " + number(f.step_rad * kRadToDeg) +
-            " deg or more, more than max_step_deg = " + number(info.max_step_deg);
+            " deg or more, more than the search allows (" + search_bound(info) + ")";
       break;
     default:
       why = "no solution of this configuration inside the limits and the wrist margin";

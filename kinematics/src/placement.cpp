@@ -168,7 +168,8 @@ void PlacementOptions::validate() const { options::check_fields(*this); }
 
 Placement place_part(const std::vector<Eigen::Isometry3d>& T_part_tcp, double part_bottom_z_mm,
                      const Robot& robot, const Cell& cell, const IkOptions& ik_options,
-                     Spin spin, const PlacementOptions& options) {
+                     Spin spin, const PlacementOptions& options,
+                     const std::vector<std::vector<AxisChoice>>& axes) {
   options.validate();
   ik_options.validate();
   robot.validate();
@@ -226,7 +227,7 @@ Placement place_part(const std::vector<Eigen::Isometry3d>& T_part_tcp, double pa
       placed.T_base_part = search.T_base_part(c);
       out.T_base_part = placed.T_base_part;
       try {
-        out.path = solve_ik(T_part_tcp, robot, placed, ik_options, spin);
+        out.path = solve_ik(T_part_tcp, robot, placed, ik_options, spin, axes);
       } catch (const std::runtime_error& e) {
         out.error = e.what();
       }

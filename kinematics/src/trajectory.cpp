@@ -791,8 +791,12 @@ Trajectory plan_trajectory(const JointPath& path, const Robot& robot, const Cell
     throw std::runtime_error("overlap_mm = " + number(options.overlap_mm) +
                              " is not shorter than the loop (" + number(loop_mm) + " mm)");
   }
-  const double speed =
-      options.sample_time_s > 0 ? loop_mm / (n * options.sample_time_s) : options.speed_mm_s;
+  // sample_time_s is the time per rim interval: poses ik added between rim points do not count.
+  const std::vector<int> inputs = input_poses_of(path);
+  const auto rim_points = std::count_if(inputs.begin(), inputs.end(), [](int i) { return i >= 0; });
+  const double speed = options.sample_time_s > 0
+                           ? loop_mm / (double(rim_points) * options.sample_time_s)
+                           : options.speed_mm_s;
   const double ramp_wanted = kPi * speed * speed / (4 * options.ramp_accel_mm_s2);
   if (ramp_wanted >= loop_mm) {
     throw std::runtime_error("the run-up from rest to " + number(speed) + " mm/s at " +

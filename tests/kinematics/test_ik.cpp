@@ -228,7 +228,10 @@ TEST(SolveIk, SearchFindsTheCheapestPathOfExhaustiveEnumeration) {
   const int N = 8, n = int(poses.size());
   IkOptions options;
   options.spin_samples = N;
-  options.max_step_deg = 90;
+  // The search allows 6 x 15 = 90 deg between poses; larger steps of its route are checked
+  // at intermediate poses, which the cost below leaves out (it is the search's, over the poses).
+  options.max_step_deg = 15;
+  options.rate_weight = 0;
   options.clearance_weight = 0;
   options.smooth_spin = false;
   options.wrist_margin_deg = 0;
@@ -238,8 +241,14 @@ TEST(SolveIk, SearchFindsTheCheapestPathOfExhaustiveEnumeration) {
     for (int j = 0; j < 6; ++j) c += (a[j] - b[j]) * (a[j] - b[j]);
     return c;
   };
+  std::vector<Joints> at_poses;
+  const std::vector<int> inputs = input_poses_of(path);
+  for (std::size_t r = 0; r < path.q.size(); ++r) {
+    if (inputs[r] >= 0) at_poses.push_back(path.q[r]);
+  }
+  ASSERT_EQ(int(at_poses.size()), n);
   double found = 0;
-  for (int i = 0; i < n; ++i) found += step_cost(path.q[(i + 1) % n], path.q[i]);
+  for (int i = 0; i < n; ++i) found += step_cost(at_poses[(i + 1) % n], at_poses[i]);
 
   // Candidate joints of configuration `branch` per pose and spin: all tool axes are vertical, so
   // the search's reference frame is pose 0's, carried unchanged.
@@ -264,7 +273,7 @@ TEST(SolveIk, SearchFindsTheCheapestPathOfExhaustiveEnumeration) {
       const Joints& last = *table[n - 1][ks[n - 1]];
       const Joints& start = *table[0][ks[0]];
       // The closing step is judged by the joints alone, as the search does.
-      if (max_abs_step(start, last) > options.max_step_deg * deg) return;
+      if (max_abs_step(start, last) > 6 * options.max_step_deg * deg) return;
       best = std::min(best, cost + step_cost(start, last));
       return;
     }
@@ -273,7 +282,7 @@ TEST(SolveIk, SearchFindsTheCheapestPathOfExhaustiveEnumeration) {
       if (i > 0) {
         const int dk = (k - ks[i - 1] + N) % N;
         if (dk != 0 && dk != 1 && dk != N - 1) continue;
-        if (max_abs_step(*table[i][k], *table[i - 1][ks[i - 1]]) > options.max_step_deg * deg) {
+        if (max_abs_step(*table[i][k], *table[i - 1][ks[i - 1]]) > 6 * options.max_step_deg * deg) {
           continue;
         }
       }
@@ -452,6 +461,7 @@ TEST(IkFailureMessage, NamesWhereTheFurthestBranchStopped) {
   IkFailureInfo info;
   info.pose_count = 117;
   info.max_step_deg = 7.5;
+  info.search_step_deg = 45;
   auto message_of = [&](const PoseFailure& branch_end) {
     info.branch_end = branch_end;
     return info.message();
@@ -464,12 +474,16 @@ TEST(IkFailureMessage, NamesWhereTheFurthestBranchStopped) {
   EXPECT_EQ(message_of({.reason = step_too_large, .pose = 28, .joint = 5, .configuration = 1,
                         .step_rad = 12.5 * deg}),
             "pose 28 (of 117) is not reached on any continuous branch: step: every continuation "
-            "inside the limits moves joint 6 by 12.5 deg or more, more than max_step_deg = 7.5 "
-            "(the branch that got furthest is front/up/flip)");
+            "inside the limits moves joint 6 by 12.5 deg or more, more than the search allows "
+            "(45 deg, 6 x max_step_deg = 7.5) (the branch that got furthest is front/up/flip)");
   EXPECT_EQ(message_of({.reason = closing_step, .pose = 116, .joint = 5, .step_rad = 90 * deg}),
             "closing the loop from pose 116 back to pose 0 fails on every continuous branch: the "
-            "smallest closing step moves joint 6 by 90 deg (max_step_deg = 7.5) or leaves its "
-            "range");
+            "smallest closing step moves joint 6 by 90 deg (the search allows 45 deg, 6 x "
+            "max_step_deg = 7.5) or leaves its range");
+  EXPECT_EQ(message_of({.reason = discontinuous, .pose = 40, .configuration = 1}),
+            "the move into pose 40 (of 117) jumps on every continuous branch tried: halving the "
+            "step does not shrink the joints' change (a branch change, or the wrist singularity "
+            "on the way)");
 }
 
 TEST(SolveIk, UrArmFollowsALoopWithEveryJointWide) {

@@ -39,6 +39,18 @@ Json robot_section(const kinematics::Robot& robot) {
   return section;
 }
 
+/// The axes frames proposed within frames.tolerance_deg, those the gun's body clears, as ik's
+/// choices (empty: frames proposed none, ik solves the poses themselves).
+std::vector<std::vector<kinematics::AxisChoice>> axis_choices(const geometry::ToolPath& tools) {
+  std::vector<std::vector<kinematics::AxisChoice>> choices(tools.candidates.size());
+  for (std::size_t i = 0; i < tools.candidates.size(); ++i) {
+    for (const geometry::AxisCandidate& c : tools.candidates[i]) {
+      if (c.body_clear) choices[i].push_back({c.lean, c.lean_deg / kDeg});
+    }
+  }
+  return choices;
+}
+
 /// cell.part_pose: auto. The sole rests on the table with its lowest point; the placement with
 /// the largest margin is kept.
 kinematics::JointPath place_and_solve(ChainState& state, kinematics::Spin spin) {
@@ -50,7 +62,8 @@ kinematics::JointPath place_and_solve(ChainState& state, kinematics::Spin spin) 
   }
   kinematics::Placement placement =
       kinematics::place_part(state.tools.T_part_tcp, bottom, state.robot, state.cell,
-                             state.config.ik, spin, cell_config.placement);
+                             state.config.ik, spin, cell_config.placement,
+                             axis_choices(state.tools));
   state.cell.T_base_part = placement.T_base_part;
   state.report[names::kCellSection] = {{"part_pose_base", pose_json(state.cell.T_base_part)},
                                        {"tcp_flange", pose_json(state.cell.T_flange_tcp)},
@@ -59,6 +72,18 @@ kinematics::JointPath place_and_solve(ChainState& state, kinematics::Spin spin) 
                                        {"placement_clearance", placement.clearance},
                                        {"placements_evaluated", placement.evaluated}};
   return std::move(placement.path);
+}
+
+/// Rim points whose chosen axis leans beyond frames.tolerance_deg (where only a larger lean
+/// clears the gun's body).
+int beyond_tolerance(const ChainState& state) {
+  const kinematics::JointPath& j = state.joints;
+  const std::vector<int> inputs = kinematics::input_poses_of(j);
+  int count = 0;
+  for (std::size_t i = 0; i < j.lean.size(); ++i) {
+    if (inputs[i] >= 0 && j.lean[i] * kDeg > state.tools.tolerance_deg + 1e-6) ++count;
+  }
+  return count;
 }
 
 class IkStage final : public Stage {
@@ -84,7 +109,7 @@ class IkStage final : public Stage {
                                          {"tcp_flange", pose_json(state.cell.T_flange_tcp)},
                                          {"placement", "config"}};
     state.joints = kinematics::solve_ik(state.tools.T_part_tcp, state.robot, state.cell,
-                                        state.config.ik, spin);
+                                        state.config.ik, spin, axis_choices(state.tools));
   }
 
   Json report(ChainState& state, const fs::path& dir) const override {
@@ -100,15 +125,22 @@ class IkStage final : public Stage {
                                        {"max_joint_step_deg", j.max_joint_step_deg},
                                        {"min_wrist_angle_deg", j.min_wrist_angle_deg},
                                        {"min_clearance", j.min_clearance},
-                                       {"closing_turns", j.closing_turns}};
+                                       {"closing_turns", j.closing_turns},
+                                       {"max_lean_deg", j.max_lean_deg},
+                                       {"p95_lean_deg", j.p95_lean_deg},
+                                       {"beyond_tolerance_points", beyond_tolerance(state)},
+                                       {"added_poses", j.added_poses}};
     summary = state.report[names::kIkSection];
     if (dir.empty()) return summary;
-    io::CsvWriter csv(
-        {"i", "j1_deg", "j2_deg", "j3_deg", "j4_deg", "j5_deg", "j6_deg", "spin_deg"});
+    io::CsvWriter csv({"i", "rim_i", "j1_deg", "j2_deg", "j3_deg", "j4_deg", "j5_deg", "j6_deg",
+                       "spin_deg", "lean_deg"});
+    const std::vector<int> inputs = kinematics::input_poses_of(j);
     for (std::size_t i = 0; i < j.q.size(); ++i) {
       csv.add(i);
+      csv.add(inputs[i]);
       for (double v : j.q[i]) csv.add(v * kDeg);
       csv.add(i < j.spin.size() ? j.spin[i] * kDeg : 0.0);
+      csv.add(i < j.lean.size() ? j.lean[i] * kDeg : 0.0);
       csv.end_row();
     }
     io::write_file_atomic(dir / "joints.csv", csv.text());
@@ -130,6 +162,10 @@ class IkStage final : public Stage {
         {"min_wrist_angle_deg", number(j.min_wrist_angle_deg)},
         {"min_clearance", number(j.min_clearance)},
         {"closing_turns", j.closing_turns},
+        {"max_lean_deg", number(j.max_lean_deg)},
+        {"p95_lean_deg", number(j.p95_lean_deg)},
+        {"added_poses", j.added_poses},
+        {"axis_choice", j.axis_choice},
         // The cell as ik completed it (cell.part_pose: auto places the sole), for the later stages.
         {"T_base_part", transform_json(chain.cell.T_base_part)},
         {"T_flange_tcp", transform_json(chain.cell.T_flange_tcp)},
@@ -142,12 +178,17 @@ class IkStage final : public Stage {
       for (const auto& name : pose_columns()) header.push_back(name);
     }
     if (with_spin) header.push_back("spin_rad");
+    header.push_back("input_pose");
+    header.push_back("lean_rad");
     io::CsvWriter csv(header);
+    const std::vector<int> inputs = kinematics::input_poses_of(j);
     for (std::size_t i = 0; i < j.q.size(); ++i) {
       csv.add(i);
       add_joints(csv, j.q[i]);
       if (with_poses) add_pose(csv, j.T_base_tcp[i]);
       if (with_spin) csv.add(j.spin[i]);
+      csv.add(inputs[i]);
+      csv.add(i < j.lean.size() ? j.lean[i] : 0.0);
       csv.end_row();
     }
     io::write_file_atomic(dir / "state_joints.csv", csv.text());
@@ -164,11 +205,18 @@ class IkStage final : public Stage {
     const std::size_t pose = with_poses ? columns_of(table, pose_columns(), file) : 0;
     const bool with_spin = read<bool>(state, "with_spin", dir);
     const std::size_t spin = with_spin ? table.column("spin_rad") : 0;
+    const std::size_t input = table.column("input_pose"), lean = table.column("lean_rad");
     for (std::size_t r = 0; r < table.rows(); ++r) {
       j.q.push_back(read_joints(table, r, q));
       if (with_poses) j.T_base_tcp.push_back(read_pose(table, r, pose));
       if (with_spin) j.spin.push_back(table.number(r, spin));
+      j.input_pose.push_back(static_cast<int>(table.number(r, input)));
+      j.lean.push_back(table.number(r, lean));
     }
+    j.max_lean_deg = get_number(state, "max_lean_deg", dir);
+    j.p95_lean_deg = get_number(state, "p95_lean_deg", dir);
+    j.added_poses = static_cast<int>(read<long long>(state, "added_poses", dir));
+    j.axis_choice = read<std::vector<int>>(state, "axis_choice", dir);
     j.min_clearance = get_number(state, "min_clearance", dir);
     const auto turns = state.find("closing_turns");
     if (turns == state.end() || !turns->is_array() || turns->size() != 6) {

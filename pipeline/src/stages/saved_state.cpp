@@ -60,6 +60,7 @@ template std::string read<std::string>(const Json&, const char*, const fs::path&
 template std::vector<std::string> read<std::vector<std::string>>(const Json&, const char*,
                                                                  const fs::path&);
 template std::array<int, 6> read<std::array<int, 6>>(const Json&, const char*, const fs::path&);
+template std::vector<int> read<std::vector<int>>(const Json&, const char*, const fs::path&);
 
 Json vector_json(const Eigen::Vector3d& v) {
   return Json::array({number(v.x()), number(v.y()), number(v.z())});

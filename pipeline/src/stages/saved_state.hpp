@@ -57,6 +57,10 @@ template <>
 struct StateType<std::array<int, 6>> {
   static constexpr const char* kWord = "six integers";
 };
+template <>
+struct StateType<std::vector<int>> {
+  static constexpr const char* kWord = "a list of integers";
+};
 
 /// state[key] as T (the JSON library's conversion); throws io::FileError naming DIR/stage.json
 /// and the key when it is missing or of another type.

@@ -169,6 +169,10 @@ struct FramesOptions {
   double body_radius_mm = 15;
   double body_length_mm = 150;
   double nozzle_length_mm = 10;
+  /// surface: the tool axis may lean up to this far from its nominal direction (the normal as
+  /// computed above, with lead and tilt); frames proposes axes in that cone (ToolPath::candidates)
+  /// and ik chooses among them. 0 = the nominal axis only.
+  double tolerance_deg = 15;
   void validate() const;
 };
 
@@ -186,6 +190,7 @@ void visit_fields(Self& o, Visitor& v) {
   v.number({"body_radius_mm", "mm", "the gun's body", "tool.body_radius_mm"}, o.body_radius_mm, options::kNonNegative);
   v.number({"body_length_mm", "mm", "the gun's body", "tool.body_length_mm"}, o.body_length_mm, options::kNonNegative);
   v.number({"nozzle_length_mm", "mm", "the nozzle in front of the body", "tool.nozzle_length_mm"}, o.nozzle_length_mm, options::kNonNegative);
+  v.number({"tolerance_deg", "deg", "surface: the tool axis may lean this far from its nominal direction where the arm or the gun's body needs it (ik chooses); 0 = the nominal axis only"}, o.tolerance_deg, Range{0, 45});
 }
 
 /// Tool poses in the part (= sole) frame. surface: tool z = -normal (averaged along the path over

@@ -62,6 +62,17 @@ struct RimPath {
   double length = 0;                      ///< closed-loop length, mm
 };
 
+/// A tool axis ik may choose at a path point instead of the nominal one (frames.tolerance_deg):
+/// the nominal pose turned about its TCP by `lean` (a rotation in the part frame, applied on the
+/// left of the pose's rotation), with what geometry knows of it.
+struct AxisCandidate {
+  Eigen::Matrix3d lean = Eigen::Matrix3d::Identity();
+  double lean_deg = 0;     ///< angle between this axis and the nominal one
+  /// The gun's body (a cylinder round the tool axis, so the same at every spin) clears the sole
+  /// with this axis; true when it was not tested (no body, or no mesh).
+  bool body_clear = true;
+};
+
 /// Output of `frames`: one tool pose per path point, in the part frame (= the sole frame).
 /// Tool z points into the surface (the approach axis); the position is the TCP target.
 struct ToolPath {
@@ -77,6 +88,13 @@ struct ToolPath {
   /// sole so that the gun's body clears it, and the largest lean (deg, from the axis before).
   int body_leaned_points = 0;
   double max_body_lean_deg = 0;
+  /// frames.tolerance_deg: per point, the tool axes ik may choose instead of the pose's own
+  /// (empty: only the poses themselves - method paper, or tolerance 0).
+  std::vector<std::vector<AxisCandidate>> candidates;
+  double tolerance_deg = 0;
+  /// Points where no axis within the tolerance clears the gun's body, so that the candidates
+  /// offered lean further (the smallest lean that clears, up to 60 deg).
+  int beyond_tolerance_points = 0;
 };
 
 }  // namespace solepath::geometry

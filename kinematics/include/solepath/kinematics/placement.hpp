@@ -38,10 +38,12 @@ struct Placement {
 /// poses (the worst over the poses of the best clearance a configuration reaches with some spin
 /// sample) is refined by compass search from its best cells; the refined candidates are solved
 /// with solve_ik and the one with the largest JointPath::min_clearance is kept.
-/// `cell` gives the tool (T_flange_tcp); its T_base_part is ignored.
+/// `cell` gives the tool (T_flange_tcp); its T_base_part is ignored. `axes`: the axis choices
+/// solve_ik may take per pose (the scoring uses the poses themselves).
 /// Throws std::runtime_error when no candidate serves every pose.
 Placement place_part(const std::vector<Eigen::Isometry3d>& T_part_tcp, double part_bottom_z_mm,
                      const Robot& robot, const Cell& cell, const IkOptions& ik_options,
-                     Spin spin, const PlacementOptions& options);
+                     Spin spin, const PlacementOptions& options,
+                     const std::vector<std::vector<AxisChoice>>& axes = {});
 
 }  // namespace solepath::kinematics

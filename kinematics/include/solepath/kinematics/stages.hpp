@@ -44,6 +44,20 @@ struct IkOptions {
   /// With a free spin, smooth the chosen spins along the path after the search (the search's
   /// spins move in whole samples); kept only when the result is valid and no less smooth.
   bool smooth_spin = true;
+  /// Weight of the lean of the tool axis from its nominal direction (the axis choices frames
+  /// proposes within frames.tolerance_deg), rad^2 of cost per rad^2 of lean per pose. At 1 the
+  /// smallest lean frames offers (a third of 15 deg, 5 deg: 0.0076) costs more than the joint
+  /// motion of a whole smooth stretch of poses, so the axis stays on the normal unless leaning
+  /// saves joint steps of several degrees per pose (a tread's lugs, a heel cup's wall).
+  double lean_weight = 1;
+  /// Weight of the joint rates at the target speed relative to their limits:
+  /// cost += rate_weight * sum over joints of (step / (chord / speed_mm_s) / max_speed)^2 per
+  /// step, so the search spreads fast motion onto the joints with room to move. 0 = off.
+  double rate_weight = 1;
+  /// The process speed the rates are judged at (config: trajectory.speed_mm_s and
+  /// trajectory.sample_time_s; with a sample time, the loop's length over points x sample time).
+  double speed_mm_s = 40;
+  double sample_time_s = 0;
   void validate() const;
 };
 
@@ -57,7 +71,20 @@ void visit_fields(Self& o, Visitor& v) {
   v.number({"wrist_margin_deg", "deg", "solutions nearer the wrist singularity are not used; 0 allows passing it"}, o.wrist_margin_deg, Range{0, 90, false, true});
   v.number({"clearance_weight", "rad^2", "weight of the clearance term against joint motion in the branch search"}, o.clearance_weight, options::kNonNegative);
   v.flag({"smooth_spin", "", "smooth the chosen spins after the search (free spin)"}, o.smooth_spin);
+  v.number({"lean_weight", "rad^2/rad^2", "weight of the tool axis's lean from its nominal direction (frames.tolerance_deg) in the branch search"}, o.lean_weight, options::kNonNegative);
+  v.number({"rate_weight", "", "weight of the joint rates at the process speed relative to their limits in the branch search; 0 = off"}, o.rate_weight, options::kNonNegative);
+  v.number({"speed_mm_s", "mm/s", "process speed the joint rates are judged at", "trajectory.speed_mm_s"}, o.speed_mm_s, options::kNonNegative);
+  v.number({"sample_time_s", "s", "time per rim interval when the speed follows from it", "trajectory.sample_time_s"}, o.sample_time_s, options::kNonNegative);
 }
+
+/// Another tool axis ik may choose for one pose (frames.tolerance_deg proposes them): the
+/// nominal pose turned about its TCP by `lean` (a rotation in the part frame, applied on the
+/// left of the pose's rotation), `lean_rad` the angle between the turned and the nominal tool
+/// axes. Choice 0 of a pose is usually the nominal pose itself (identity).
+struct AxisChoice {
+  Eigen::Matrix3d lean = Eigen::Matrix3d::Identity();
+  double lean_rad = 0;
+};
 
 /// Whether the tool's spin about its z axis is fixed by the poses or free for ik to choose
 /// (geometry::ToolPath::spin_free, frames.spin: optimal).
@@ -81,7 +108,22 @@ struct JointPath {
   double min_clearance = 0;
   /// Whole turns each joint makes round a closed loop (0: it comes back to where it started).
   std::array<int, 6> closing_turns{};
+  /// Per pose: the index of the input pose it serves, or -1 for a pose added between two input
+  /// poses (see solve_ik: where a joint moves more than max_step_deg between input poses, the
+  /// motion between them is checked at intermediate poses, which the trajectory follows too).
+  /// Empty means every pose is an input pose, in order.
+  std::vector<int> input_pose;
+  /// Per pose: the angle between the tool axis solved and the nominal one (rad; at an added
+  /// pose, the nominal axis interpolated like the pose), and per input pose the axis choice taken.
+  std::vector<double> lean;
+  std::vector<int> axis_choice;
+  double max_lean_deg = 0;  ///< over every pose
+  double p95_lean_deg = 0;  ///< 95th percentile over the input poses
+  int added_poses = 0;      ///< intermediate poses (input_pose -1)
 };
+
+/// The input pose each pose of `path` serves (JointPath::input_pose, filled in when empty).
+std::vector<int> input_poses_of(const JointPath& path);
 
 /// Solve every pose (part frame) on one continuous branch inside the limits.
 /// T_base_flange = T_base_part * T_part_tcp * T_flange_tcp^-1.
@@ -106,8 +148,23 @@ struct JointPath {
 /// Throws IkFailure (a std::runtime_error) when no branch serves every pose: naming the poses
 /// that no solution serves and why (out of reach, joint limits, wrist singularity), else the pose
 /// where the furthest branch stopped (step too large, joint range), or the closing step.
+///
+/// Axis choices (`axes`, empty = only the poses given): pose i may instead be served turned by
+/// any of axes[i] (its lean costs lean_weight * lean^2); a pose with an empty list of choices
+/// while others have some is served by none (IkFailureReason::no_axis). The state is then
+/// (axis choice, configuration, spin sample), and a transition may go to any axis choice.
+///
+/// Continuity on the real motion: the search lets a joint move up to kSearchStepFactor *
+/// max_step_deg between input poses; where a step of the route exceeds max_step_deg, the motion
+/// between the two poses is checked at intermediate poses (position on the chord, rotation by
+/// slerp of the whole frame, as a controller's linear move interpolates it) solved on the same
+/// configuration, halving until no joint moves more than max_step_deg between checked poses.
+/// A jump that does not shrink as the step is halved (a branch change) or an intermediate pose
+/// within the wrist margin or outside the limits rejects that transition, and the search runs
+/// again without it. The intermediate poses are part of the result (input_pose -1).
 JointPath solve_ik(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Robot& robot,
-                   const Cell& cell, const IkOptions& options, Spin spin = Spin::fixed);
+                   const Cell& cell, const IkOptions& options, Spin spin = Spin::fixed,
+                   const std::vector<std::vector<AxisChoice>>& axes = {});
 
 /// Why solve_ik found no branch.
 enum class IkFailureReason {
@@ -121,6 +178,12 @@ enum class IkFailureReason {
   no_solution_on_branch,  ///< the branch's own configuration has no solution there
   // Every branch reaches the last pose, but none steps back to pose 0:
   closing_step,  ///< the closing step moves a joint by more than max_step_deg or out of range
+  // A pose with axis choices elsewhere but none of its own (every axis within the tolerance
+  // makes the gun's body meet the part):
+  no_axis,
+  // The route's step into `pose` (0: the closing step) jumps between its intermediate poses (a
+  // branch change or the wrist singularity on the way) on every route the search tried:
+  discontinuous,
 };
 
 /// One place where solve_ik fails and why. Fields that do not apply to the reason keep their
@@ -150,6 +213,9 @@ struct PoseFailure {
 struct IkFailureInfo {
   int pose_count = 0;            ///< poses solved
   double max_step_deg = 0;       ///< IkOptions::max_step_deg of the search
+  /// The largest step the search allows between input poses (kSearchStepFactor x max_step_deg,
+  /// at most 180 deg), the motion then checked at intermediate poses.
+  double search_step_deg = 0;
   double wrist_margin_rad = 0;   ///< IkOptions::wrist_margin_deg of the search, in rad
   /// The poses that no solution serves, in pose order, each with out_of_reach, joint_limits or
   /// wrist_singularity; empty when every pose has a solution.
