@@ -2,6 +2,7 @@
 #include "solepath/geometry/tool_body.hpp"
 
 #include <algorithm>
+#include <tbb/parallel_for.h>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -325,21 +326,29 @@ ToolPath surface_frames(const RimPath& path, const SoleFrame& frame, const Frame
     T_mesh_tcp.translation() = path.points[i] + options.standoff_mm * path.normals[i];
     out.max_normal_error_deg = std::max(out.max_normal_error_deg, angle_deg(z, -path.normals[i]));
     out.T_part_tcp.push_back(T_sole_mesh * T_mesh_tcp);
-    if (options.tolerance_deg > 0) {
-      // The cone round the pose's own axis (lead and tilt included), in the mesh frame, then
-      // its leans turned into the part frame.
+  }
+  if (options.tolerance_deg > 0) {
+    // The cone round each pose's own axis (lead and tilt included), in the mesh frame, then its
+    // leans turned into the part frame. The points are independent (the ray caster is safe to
+    // query from several threads) and each casts some thousand rays: in parallel.
+    const std::size_t n = path.points.size();
+    out.candidates.resize(n);
+    std::vector<char> beyond(n, 0);
+    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+      const Eigen::Isometry3d T_mesh_tcp = frame.T_mesh_sole * out.T_part_tcp[i];
       const Eigen::Vector3d a = -T_mesh_tcp.linear().col(2);
       Eigen::Vector3d along = path.tangents[i] - path.tangents[i].dot(a) * a;
       along = along.norm() > 1e-9 ? along.normalized() : a.unitOrthogonal();
-      bool beyond = false;
+      bool past = false;
       std::vector<AxisCandidate> cone = cone_candidates(
-          options, a, along, T_mesh_tcp.translation(), path.normals[i], sole, beyond);
+          options, a, along, T_mesh_tcp.translation(), path.normals[i], sole, past);
       for (AxisCandidate& c : cone) {
         c.lean = T_sole_mesh.linear() * c.lean * T_sole_mesh.linear().transpose();
       }
-      if (beyond) ++out.beyond_tolerance_points;
-      out.candidates.push_back(std::move(cone));
-    }
+      beyond[i] = past;
+      out.candidates[i] = std::move(cone);
+    });
+    out.beyond_tolerance_points = int(std::count(beyond.begin(), beyond.end(), 1));
   }
   out.tolerance_deg = options.tolerance_deg;
   return out;

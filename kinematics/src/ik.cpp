@@ -158,6 +158,26 @@ double judged_speed(const IkOptions& options, const std::vector<Eigen::Isometry3
   return length / (double(closes ? T.size() : T.size() - 1) * options.sample_time_s);
 }
 
+/// Per step into pose i (the closing step into pose 0): the weight of each joint's squared step in
+/// the search's cost, 1 + rate_weight * (speed / (chord * max_speed))^2.
+std::vector<Joints> step_weights(const std::vector<Eigen::Isometry3d>& T, const Robot& robot,
+                                 const IkOptions& options, bool closes) {
+  const int n = int(T.size());
+  const double speed = judged_speed(options, T, closes);
+  std::vector<Joints> weight(n, Joints{1, 1, 1, 1, 1, 1});
+  for (int i = 0; i < n && speed > 0 && options.rate_weight > 0; ++i) {
+    const int before = (i + n - 1) % n;
+    const double chord = (T[i].translation() - T[before].translation()).norm();
+    if (!(chord > 0)) continue;
+    for (int j = 0; j < 6; ++j) {
+      if (!(robot.max_speed[j] > 0)) continue;
+      const double per_rad = speed / (chord * robot.max_speed[j]);  // rate ratio per rad of step
+      weight[i][j] = 1 + options.rate_weight * per_rad * per_rad;
+    }
+  }
+  return weight;
+}
+
 Problem make_problem(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Robot& robot,
                      const Cell& cell, const IkOptions& options, Spin spin,
                      const std::vector<std::vector<AxisChoice>>& axes) {
@@ -196,18 +216,7 @@ Problem make_problem(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Rob
   for (int i = 0; i < p.n; ++i) p.T_base_tcp[i] = cell.T_base_part * T_part_tcp[i];
   p.grid = detail::make_grid(p.T_base_tcp, p.samples, p.closes);
   for (int j = 0; j < 6; ++j) p.wide[j] = detail::wide_joint(robot, j);
-  const double speed = judged_speed(options, p.T_base_tcp, p.closes);
-  p.step_weight.assign(p.n, Joints{1, 1, 1, 1, 1, 1});
-  for (int i = 0; i < p.n && speed > 0 && options.rate_weight > 0; ++i) {
-    const int before = (i + p.n - 1) % p.n;
-    const double chord = (p.T_base_tcp[i].translation() - p.T_base_tcp[before].translation()).norm();
-    if (!(chord > 0)) continue;
-    for (int j = 0; j < 6; ++j) {
-      if (!(robot.max_speed[j] > 0)) continue;
-      const double per_rad = speed / (chord * robot.max_speed[j]);  // rate ratio per rad of step
-      p.step_weight[i][j] = 1 + options.rate_weight * per_rad * per_rad;
-    }
-  }
+  p.step_weight = step_weights(p.T_base_tcp, robot, options, p.closes);
   return p;
 }
 
@@ -1096,13 +1105,110 @@ JointPath BranchSearch::joint_path(const Route& route, Expanded expanded) const 
 
 void IkOptions::validate() const { options::check_fields(*this); }
 
+namespace {
+
+// ---- coarse to fine over the axis choices -----------------------------------------------------
+
+// A lean spreads over neighbouring poses (the route leans in and out), so where a lean may pay
+// the fine search offers the cone this many poses either side too.
+constexpr int kFineWindow = 8;
+
+/// Whether every pose offers its nominal axis first (choice 0 with no lean): then the coarse
+/// search over the nominal axes alone is a search over a subset of the choices.
+bool nominal_first(const std::vector<std::vector<AxisChoice>>& axes) {
+  return std::all_of(axes.begin(), axes.end(), [](const std::vector<AxisChoice>& cone) {
+    return !cone.empty() && cone.front().lean_rad == 0;
+  });
+}
+
+/// The poses where a lean may lower the cost of `coarse`, the route over the nominal axes: a lean
+/// of the axis pays only where the axis or the joints turn fast - where the nominal axis turns
+/// between neighbours by more than half the smallest lean offered there, or the coarse route
+/// moves a joint into or out of the pose by more than half of max_step_deg (or needed
+/// intermediate poses). On a smooth rim (the paper sample's normals turn by at most 1.1 deg per
+/// 4 mm, its joints by at most 2 deg) no pose qualifies and the coarse route is the answer.
+/// Marked with kFineWindow poses either side, since a lean comes and goes over several poses.
+std::vector<char> poses_to_refine(const JointPath& coarse,
+                                  const std::vector<std::vector<AxisChoice>>& axes,
+                                  const std::vector<Eigen::Isometry3d>& T_base_tcp,
+                                  const IkOptions& options) {
+  const int n = int(axes.size());
+  const bool closes = options.closed && n > 1;
+  // The coarse route's largest joint step into each input pose, intermediate poses included.
+  std::vector<double> step_into(n, 0.0);
+  const std::vector<int> inputs = input_poses_of(coarse);
+  const std::size_t rows = coarse.q.size();
+  int current = 0;
+  for (std::size_t r = 1; r <= rows; ++r) {
+    if (r == rows && !closes) break;
+    const std::size_t at = r % rows;
+    if (inputs[at] >= 0) current = inputs[at];
+    else current = (current + 1) % n;  // an intermediate pose belongs to the step into the next
+    for (int j = 0; j < 6; ++j) {
+      const double to = coarse.q[at][j] + (at == 0 ? kTurn * coarse.closing_turns[j] : 0.0);
+      step_into[current] = std::max(step_into[current], std::abs(to - coarse.q[r - 1][j]));
+    }
+    if (inputs[at] < 0) step_into[current] = kInfinity;  // the move needed intermediate poses
+  }
+  const double fast_step = 0.5 * options.max_step_deg / kRadToDeg;
+  std::vector<char> fine(n, 0);
+  for (int i = 0; i < n; ++i) {
+    double smallest = kInfinity;
+    for (const AxisChoice& c : axes[i]) {
+      if (c.lean_rad > 0) smallest = std::min(smallest, c.lean_rad);
+    }
+    if (smallest == kInfinity) continue;
+    bool fast = false;
+    for (int d : {-1, 1}) {
+      const int k = i + d;
+      if (!closes && (k < 0 || k >= n)) continue;
+      const Eigen::Vector3d a = T_base_tcp[i].linear().col(2),
+                            b = T_base_tcp[(k + n) % n].linear().col(2);
+      fast = fast || std::atan2(a.cross(b).norm(), a.dot(b)) > 0.5 * smallest;
+    }
+    const int next = (i + 1) % n;
+    fast = fast || step_into[i] > fast_step || ((i + 1 < n || closes) && step_into[next] > fast_step);
+    if (!fast) continue;
+    for (int d = -kFineWindow; d <= kFineWindow; ++d) {
+      const int k = i + d;
+      if (closes) fine[((k % n) + n) % n] = 1;
+      else if (k >= 0 && k < n) fine[k] = 1;
+    }
+  }
+  return fine;
+}
+
+}  // namespace
+
 JointPath solve_ik(const std::vector<Eigen::Isometry3d>& T_part_tcp, const Robot& robot,
                    const Cell& cell, const IkOptions& options, Spin spin,
                    const std::vector<std::vector<AxisChoice>>& axes) {
   options.validate();
   robot.validate();
   if (T_part_tcp.empty()) throw std::runtime_error("no poses to solve");
-  return BranchSearch(T_part_tcp, robot, cell, options, spin, axes).solve();
+  if (axes.empty() || !nominal_first(axes) || int(axes.size()) != int(T_part_tcp.size())) {
+    return BranchSearch(T_part_tcp, robot, cell, options, spin, axes).solve();
+  }
+  // Coarse: the nominal axes alone (choice 0 of every pose). Where it serves the loop, the fine
+  // search offers the cone only where a lean may pay; where it does not, everywhere.
+  std::vector<std::vector<AxisChoice>> offered = axes;
+  try {
+    std::vector<std::vector<AxisChoice>> nominal(axes.size());
+    for (std::size_t i = 0; i < axes.size(); ++i) nominal[i] = {axes[i].front()};
+    JointPath coarse = BranchSearch(T_part_tcp, robot, cell, options, spin, nominal).solve();
+    std::vector<Eigen::Isometry3d> T_base_tcp(T_part_tcp.size());
+    for (std::size_t i = 0; i < T_part_tcp.size(); ++i) T_base_tcp[i] = cell.T_base_part * T_part_tcp[i];
+    const std::vector<char> fine = poses_to_refine(coarse, axes, T_base_tcp, options);
+    if (std::none_of(fine.begin(), fine.end(), [](char f) { return f != 0; })) return coarse;
+    for (std::size_t i = 0; i < axes.size(); ++i) {
+      if (!fine[i]) offered[i] = nominal[i];
+    }
+  } catch (const IkFailure&) {
+    // No route on the nominal axes: the cone everywhere.
+  }
+  JointPath path = BranchSearch(T_part_tcp, robot, cell, options, spin, offered).solve();
+  // The offered lists keep the indices of `axes` (a pose offered only its nominal axis has choice 0).
+  return path;
 }
 
 std::vector<int> input_poses_of(const JointPath& path) {
