@@ -103,16 +103,17 @@ bool body_meets_sole(const RayCaster& sole, const FramesOptions& o, const Eigen:
 /// room on both sides. Zero when none up to kMaxLeanDeg does.
 Eigen::Vector3d clearing_lean(const RayCaster& sole, const FramesOptions& o,
                               const Eigen::Vector3d& tcp, const Eigen::Vector3d& a,
-                              const Eigen::Vector3d& normal) {
+                              const Eigen::Vector3d& normal, double max_lean_deg = kMaxLeanDeg,
+                              double max_to_normal_deg = kMaxAxisToNormalDeg) {
   const Eigen::Vector3d u = a.unitOrthogonal(), w = a.cross(u);
-  for (double lean = kLeanStepDeg; lean <= kMaxLeanDeg + 1e-9; lean += kLeanStepDeg) {
+  for (double lean = kLeanStepDeg; lean <= max_lean_deg + 1e-9; lean += kLeanStepDeg) {
     std::array<bool, kLeanDirections> clear{};
     bool any = false;
     for (int k = 0; k < kLeanDirections; ++k) {
       const double t = 2 * std::numbers::pi * k / kLeanDirections;
       const Eigen::Vector3d towards = std::cos(t) * u + std::sin(t) * w;
       const Eigen::Vector3d b = std::cos(lean * kDeg) * a + std::sin(lean * kDeg) * towards;
-      if (angle_deg(b, normal) > kMaxAxisToNormalDeg) continue;
+      if (angle_deg(b, normal) > max_to_normal_deg) continue;
       clear[k] = !body_meets_sole(sole, o, tcp, b);
       any = any || clear[k];
     }
@@ -242,6 +243,14 @@ void lean_away(const RimPath& path, const std::vector<Eigen::Vector3d>& tcp,
 // outer ring fills the gaps of the inner one.
 constexpr std::array<double, 2> kConeRings{0.5, 1.0};
 constexpr int kConeDirections = 6;
+// Where no axis of the cone clears the gun's body, the smallest lean that does is searched up to
+// this (a 30 mm body behind a 10 mm nozzle beside the boot's 17 mm heel breast needs 65 deg),
+// the axis staying this close to the surface normal (it must still point into the surface).
+constexpr double kMaxBeyondLeanDeg = 80;
+constexpr double kMaxBeyondToNormalDeg = 85;
+// ... offered in this many directions round the axis, at most this many axes per point.
+constexpr int kBeyondDirections = 12;
+constexpr std::size_t kBeyondChoices = 12;
 
 /// The candidate axes of one point: the nominal axis `a` (unit, out of the surface) and the
 /// rings round it, leaning toward directions measured from `along` (the path's direction, square
@@ -273,14 +282,34 @@ std::vector<AxisCandidate> cone_candidates(const FramesOptions& o, const Eigen::
   }
   beyond = std::none_of(out.begin(), out.end(), [](const AxisCandidate& c) { return c.body_clear; });
   if (beyond) {
-    // clearing_lean's direction is the middle of the widest arc of directions that clear, which
-    // may fall between two of its samples: lean further that way until the body clears.
-    const Eigen::Vector3d more = clearing_lean(*sole, o, tcp, a, normal);
-    for (double lean = more.norm(); !more.isZero() && lean <= kMaxLeanDeg * kDeg + 1e-9;
+    // The smallest lean at which some direction clears, then every twelfth of a turn at that lean
+    // and the next two steps that clears: ik needs a choice of direction so that neighbouring
+    // points beyond the cone lean alike (one direction per point - the middle of its widest
+    // clear arc - leaves the wrist to swing between them).
+    const Eigen::Vector3d more =
+        clearing_lean(*sole, o, tcp, a, normal, kMaxBeyondLeanDeg, kMaxBeyondToNormalDeg);
+    const double smallest = more.norm();
+    const std::size_t before = out.size();
+    // The middle of the widest clear arc, which may fall between two of clearing_lean's samples:
+    // leaned further that way until the body clears.
+    for (double lean = smallest; smallest > 0 && lean <= kMaxBeyondLeanDeg * kDeg + 1e-9;
          lean += kLeanStepDeg * kDeg) {
       add(lean * more.normalized());
       if (out.back().body_clear) break;
       out.pop_back();
+    }
+    for (int level = 0; smallest > 0 && level < 3 && out.size() - before < kBeyondChoices; ++level) {
+      const double lean = smallest + level * kLeanStepDeg * kDeg;
+      if (lean > kMaxBeyondLeanDeg * kDeg + 1e-9) break;
+      for (int k = 0; k < kBeyondDirections && out.size() - before < kBeyondChoices; ++k) {
+        const double t = 2 * std::numbers::pi * k / kBeyondDirections;
+        const Eigen::Vector3d towards = std::cos(t) * along + std::sin(t) * across;
+        if (angle_deg(std::cos(lean) * a + std::sin(lean) * towards, normal) > kMaxBeyondToNormalDeg) {
+          continue;
+        }
+        add(lean * a.cross(towards));
+        if (!out.back().body_clear) out.pop_back();
+      }
     }
   }
   return out;

@@ -93,7 +93,7 @@ struct ToolPath {
   std::vector<std::vector<AxisCandidate>> candidates;
   double tolerance_deg = 0;
   /// Points where no axis within the tolerance clears the gun's body, so that the candidates
-  /// offered lean further (the smallest lean that clears, up to 60 deg).
+  /// offered lean further (the smallest lean that clears, up to 80 deg).
   int beyond_tolerance_points = 0;
 };
 
