@@ -2,6 +2,7 @@
 #include "solepath/geometry/tool_body.hpp"
 
 #include <algorithm>
+#include <tbb/parallel_for.h>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -102,16 +103,17 @@ bool body_meets_sole(const RayCaster& sole, const FramesOptions& o, const Eigen:
 /// room on both sides. Zero when none up to kMaxLeanDeg does.
 Eigen::Vector3d clearing_lean(const RayCaster& sole, const FramesOptions& o,
                               const Eigen::Vector3d& tcp, const Eigen::Vector3d& a,
-                              const Eigen::Vector3d& normal) {
+                              const Eigen::Vector3d& normal, double max_lean_deg = kMaxLeanDeg,
+                              double max_to_normal_deg = kMaxAxisToNormalDeg) {
   const Eigen::Vector3d u = a.unitOrthogonal(), w = a.cross(u);
-  for (double lean = kLeanStepDeg; lean <= kMaxLeanDeg + 1e-9; lean += kLeanStepDeg) {
+  for (double lean = kLeanStepDeg; lean <= max_lean_deg + 1e-9; lean += kLeanStepDeg) {
     std::array<bool, kLeanDirections> clear{};
     bool any = false;
     for (int k = 0; k < kLeanDirections; ++k) {
       const double t = 2 * std::numbers::pi * k / kLeanDirections;
       const Eigen::Vector3d towards = std::cos(t) * u + std::sin(t) * w;
       const Eigen::Vector3d b = std::cos(lean * kDeg) * a + std::sin(lean * kDeg) * towards;
-      if (angle_deg(b, normal) > kMaxAxisToNormalDeg) continue;
+      if (angle_deg(b, normal) > max_to_normal_deg) continue;
       clear[k] = !body_meets_sole(sole, o, tcp, b);
       any = any || clear[k];
     }
@@ -233,6 +235,86 @@ void lean_away(const RimPath& path, const std::vector<Eigen::Vector3d>& tcp,
   }
 }
 
+// ---- the cone of axes ik may choose from (tolerance_deg) ---------------------------------------
+
+// The cone is sampled on rings at these fractions of the tolerance, kConeDirections directions
+// each, round the nominal axis: 1 + 2 x 6 = 13 axes, so ik's state per point is 13 axes x its
+// spin samples x 8 configurations. Each next ring is turned by half a direction, so that the
+// outer ring fills the gaps of the inner one.
+constexpr std::array<double, 2> kConeRings{0.5, 1.0};
+constexpr int kConeDirections = 6;
+// Where no axis of the cone clears the gun's body, the smallest lean that does is searched up to
+// this (a 30 mm body behind a 10 mm nozzle beside the boot's 17 mm heel breast needs 65 deg),
+// the axis staying this close to the surface normal (it must still point into the surface).
+constexpr double kMaxBeyondLeanDeg = 80;
+constexpr double kMaxBeyondToNormalDeg = 85;
+// ... offered in this many directions round the axis, at most this many axes per point.
+constexpr int kBeyondDirections = 12;
+constexpr std::size_t kBeyondChoices = 12;
+
+/// The candidate axes of one point: the nominal axis `a` (unit, out of the surface) and the
+/// rings round it, leaning toward directions measured from `along` (the path's direction, square
+/// to the axis), each labelled with whether the gun's body clears the sole there. Where none
+/// clears, the smallest lean that does (clearing_lean, beyond the tolerance) is offered instead.
+std::vector<AxisCandidate> cone_candidates(const FramesOptions& o, const Eigen::Vector3d& a,
+                                           const Eigen::Vector3d& along, const Eigen::Vector3d& tcp,
+                                           const Eigen::Vector3d& normal, const RayCaster* sole,
+                                           bool& beyond) {
+  const bool test_body = sole && o.body_radius_mm > 0 && o.body_length_mm > 0;
+  const Eigen::Vector3d across = a.cross(along);
+  std::vector<AxisCandidate> out;
+  auto add = [&](const Eigen::Vector3d& rotation_vector) {
+    AxisCandidate c;
+    const double angle = rotation_vector.norm();
+    if (angle > 0) c.lean = Eigen::AngleAxisd(angle, rotation_vector / angle).toRotationMatrix();
+    c.lean_deg = angle / kDeg;
+    c.body_clear = !test_body || !body_meets_sole(*sole, o, tcp, c.lean * a);
+    out.push_back(c);
+  };
+  add(Eigen::Vector3d::Zero());
+  for (std::size_t r = 0; r < kConeRings.size(); ++r) {
+    const double lean = kConeRings[r] * o.tolerance_deg * kDeg;
+    for (int k = 0; k < kConeDirections; ++k) {
+      const double t = 2 * std::numbers::pi * (k + 0.5 * double(r)) / kConeDirections;
+      const Eigen::Vector3d towards = std::cos(t) * along + std::sin(t) * across;
+      add(lean * a.cross(towards));
+    }
+  }
+  beyond = std::none_of(out.begin(), out.end(), [](const AxisCandidate& c) { return c.body_clear; });
+  if (beyond) {
+    // The smallest lean at which some direction clears, then every twelfth of a turn at that lean
+    // and the next two steps that clears: ik needs a choice of direction so that neighbouring
+    // points beyond the cone lean alike (one direction per point - the middle of its widest
+    // clear arc - leaves the wrist to swing between them).
+    const Eigen::Vector3d more =
+        clearing_lean(*sole, o, tcp, a, normal, kMaxBeyondLeanDeg, kMaxBeyondToNormalDeg);
+    const double smallest = more.norm();
+    const std::size_t before = out.size();
+    // The middle of the widest clear arc, which may fall between two of clearing_lean's samples:
+    // leaned further that way until the body clears.
+    for (double lean = smallest; smallest > 0 && lean <= kMaxBeyondLeanDeg * kDeg + 1e-9;
+         lean += kLeanStepDeg * kDeg) {
+      add(lean * more.normalized());
+      if (out.back().body_clear) break;
+      out.pop_back();
+    }
+    for (int level = 0; smallest > 0 && level < 3 && out.size() - before < kBeyondChoices; ++level) {
+      const double lean = smallest + level * kLeanStepDeg * kDeg;
+      if (lean > kMaxBeyondLeanDeg * kDeg + 1e-9) break;
+      for (int k = 0; k < kBeyondDirections && out.size() - before < kBeyondChoices; ++k) {
+        const double t = 2 * std::numbers::pi * k / kBeyondDirections;
+        const Eigen::Vector3d towards = std::cos(t) * along + std::sin(t) * across;
+        if (angle_deg(std::cos(lean) * a + std::sin(lean) * towards, normal) > kMaxBeyondToNormalDeg) {
+          continue;
+        }
+        add(lean * a.cross(towards));
+        if (!out.back().body_clear) out.pop_back();
+      }
+    }
+  }
+  return out;
+}
+
 ToolPath surface_frames(const RimPath& path, const SoleFrame& frame, const FramesOptions& options,
                         const RayCaster* sole) {
   ToolPath out;
@@ -274,6 +356,30 @@ ToolPath surface_frames(const RimPath& path, const SoleFrame& frame, const Frame
     out.max_normal_error_deg = std::max(out.max_normal_error_deg, angle_deg(z, -path.normals[i]));
     out.T_part_tcp.push_back(T_sole_mesh * T_mesh_tcp);
   }
+  if (options.tolerance_deg > 0) {
+    // The cone round each pose's own axis (lead and tilt included), in the mesh frame, then its
+    // leans turned into the part frame. The points are independent (the ray caster is safe to
+    // query from several threads) and each casts some thousand rays: in parallel.
+    const std::size_t n = path.points.size();
+    out.candidates.resize(n);
+    std::vector<char> beyond(n, 0);
+    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t i) {
+      const Eigen::Isometry3d T_mesh_tcp = frame.T_mesh_sole * out.T_part_tcp[i];
+      const Eigen::Vector3d a = -T_mesh_tcp.linear().col(2);
+      Eigen::Vector3d along = path.tangents[i] - path.tangents[i].dot(a) * a;
+      along = along.norm() > 1e-9 ? along.normalized() : a.unitOrthogonal();
+      bool past = false;
+      std::vector<AxisCandidate> cone = cone_candidates(
+          options, a, along, T_mesh_tcp.translation(), path.normals[i], sole, past);
+      for (AxisCandidate& c : cone) {
+        c.lean = T_sole_mesh.linear() * c.lean * T_sole_mesh.linear().transpose();
+      }
+      beyond[i] = past;
+      out.candidates[i] = std::move(cone);
+    });
+    out.beyond_tolerance_points = int(std::count(beyond.begin(), beyond.end(), 1));
+  }
+  out.tolerance_deg = options.tolerance_deg;
   return out;
 }
 

@@ -328,10 +328,12 @@ struct Loop {
   }
 };
 
-/// The rim intervals of the loop, which sample_time_s times: every pose of the path is a rim
-/// point today; once the path carries intermediate poses between rim points (where the wrist
-/// turns fast), only the rim points count here, the poses between them only shape the path.
-int rim_intervals(const JointPath& path) { return int(path.q.size()); }
+/// The rim intervals of the loop, which sample_time_s times: the intermediate poses ik added
+/// between rim points where the wrist turns fast (JointPath::input_pose -1) only shape the path.
+int rim_intervals(const JointPath& path) {
+  const std::vector<int> inputs = input_poses_of(path);
+  return int(std::count_if(inputs.begin(), inputs.end(), [](int i) { return i >= 0; }));
+}
 
 /// The loop's length along its chords; throws where two neighbouring process points coincide.
 double loop_length(const Loop& loop) {
