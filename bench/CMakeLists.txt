@@ -1,9 +1,13 @@
 # Google Benchmark targets (configure with -DSOLEPATH_BUILD_BENCH=ON). Not part of the tests.
 find_package(benchmark REQUIRED)
 
+# The placement benchmarks run the chain's first stages on the samples: the pipeline, with its
+# private stage table (pipeline/src).
 add_executable(bench_kinematics bench_kinematics.cpp)
-target_link_libraries(bench_kinematics PRIVATE solepath::kinematics benchmark::benchmark
-  solepath_warnings)
+target_include_directories(bench_kinematics PRIVATE ${PROJECT_SOURCE_DIR}/pipeline/src)
+target_link_libraries(bench_kinematics PRIVATE solepath::kinematics solepath::pipeline
+  benchmark::benchmark solepath_warnings)
+target_compile_definitions(bench_kinematics PRIVATE SOLEPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_trajectory bench_trajectory.cpp)
 target_link_libraries(bench_trajectory PRIVATE solepath::kinematics benchmark::benchmark

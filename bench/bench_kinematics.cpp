@@ -1,6 +1,11 @@
 // Kinematics benchmarks: all 8 IK solutions of one pose (target: at most 0.25 us on the project
-// machine), FK of one joint vector, and the branch search of solve_ik over 1000 poses x
-// 8 configurations x 36 spin samples (target: under 50 ms).
+// machine), FK of one joint vector, the branch search of solve_ik over 1000 poses x
+// 8 configurations x 36 spin samples (target: under 50 ms), and the placement search
+// (cell.part_pose: auto) on the rims of the paper and classic samples and the boot, beside the
+// exhaustive search it replaced (target: at most 0.2 x its time, at the same table height;
+// `/auto_table` also searches the height). The rims come from the chain's own stages up to
+// frames, run in-process with the jobs' defaults (the boot: the shared data folder,
+// $SOLEPATH_SHARED or ../shared, with orient.up=-y).
 //
 //   cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release -DSOLEPATH_BUILD_BENCH=ON
 //   ninja -C build-bench bench_kinematics
@@ -10,13 +15,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
 #include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
 
+#include "solepath/io/robot_file.hpp"
+#include "solepath/kinematics/placement.hpp"
 #include "solepath/kinematics/robot.hpp"
 #include "solepath/kinematics/stages.hpp"
+#include "stages/stage.hpp"
 // The baseline's ZYZ wrist extraction: a test helper, not part of the library.
 #include "../tests/kinematics/test_rotations.hpp"
 
@@ -185,6 +199,100 @@ void BM_BranchSearch1000x8x36(benchmark::State& state) {
     benchmark::DoNotOptimize(path);
   }
 }
+
+/// A rim as ik receives it: the chain's stages import..frames run on the mesh with the job.
+struct PlacementCase {
+  std::vector<Eigen::Isometry3d> T_part_tcp;
+  double bottom = 0;  // the part's lowest point in the sole frame
+  Robot robot;
+  Cell cell;          // the job's tool
+  IkOptions ik;
+  Spin spin = Spin::fixed;
+  PlacementOptions placement;  // the job's (a fixed table height: the baseline's)
+};
+
+PlacementCase make_case(const std::string& mesh, const std::optional<std::string>& job,
+                        const std::vector<std::string>& overrides) {
+  namespace pl = solepath::pipeline;
+  pl::ChainRequest request;
+  request.mesh = mesh;
+  request.out = std::filesystem::temp_directory_path() / "solepath_bench_placement";
+  nlohmann::ordered_json report = nlohmann::ordered_json::object();
+  pl::ChainState state(request, report);
+  state.config = pl::load_job(job, overrides);
+  state.robot = solepath::io::load_robot(state.config.robot);
+  state.cell.T_flange_tcp = pl::pose_from_xyzabc(state.config.tool.tcp, "tool.tcp");
+  const auto& table = pl::stage_table();
+  for (int i = 0; i < pl::stage_index("ik"); ++i) table[i]->run(state);
+  PlacementCase c;
+  c.T_part_tcp = state.tools.T_part_tcp;
+  const Eigen::Isometry3d T_sole_mesh = state.frame.T_mesh_sole.inverse();
+  c.bottom = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : state.imported.mesh->vertices) {
+    c.bottom = std::min(c.bottom, (T_sole_mesh * v).z());
+  }
+  c.robot = state.robot;
+  c.cell = state.cell;
+  c.ik = state.config.ik;
+  c.spin = state.tools.spin_free ? Spin::free : Spin::fixed;
+  c.placement = state.config.cell.placement;
+  if (!c.placement.table_z_mm) c.placement.table_z_mm = 0;  // the height today's default used
+  return c;
+}
+
+const PlacementCase& placement_case(const std::string& name) {
+  static std::map<std::string, PlacementCase> cases;
+  auto it = cases.find(name);
+  if (it != cases.end()) return it->second;
+  const std::string source = SOLEPATH_SOURCE_DIR;
+  const char* shared_env = std::getenv("SOLEPATH_SHARED");
+  const std::string shared = shared_env ? shared_env : source + "/../shared";
+  PlacementCase c;
+  if (name == "paper") {
+    c = make_case(source + "/samples/paper_sole.stl", source + "/samples/paper.yaml", {});
+  } else if (name == "classic") {
+    c = make_case(source + "/samples/classic_sole.stl", std::nullopt, {});
+  } else {
+    c = make_case(shared + "/data/boot/boot.obj", std::nullopt, {"orient.up=-y"});
+  }
+  return cases.emplace(name, std::move(c)).first->second;
+}
+
+enum class Search { exhaustive, early_exit, auto_table };
+
+void BM_Placement(benchmark::State& state, const std::string& name, Search search) {
+  const PlacementCase& c = placement_case(name);
+  PlacementOptions options = c.placement;
+  if (search == Search::auto_table) options.table_z_mm.reset();
+  double clearance = -1;
+  int evaluated = 0;
+  for (auto _ : state) {
+    try {
+      const Placement placed =
+          search == Search::exhaustive
+              ? place_part_exhaustive(c.T_part_tcp, c.bottom, c.robot, c.cell, c.ik, c.spin, options)
+              : place_part(c.T_part_tcp, c.bottom, c.robot, c.cell, c.ik, c.spin, options);
+      clearance = placed.clearance;
+      evaluated = placed.evaluated;
+      state.counters["table_z_mm"] = placed.table_z_mm;
+    } catch (const std::runtime_error&) {
+      clearance = -1;  // no placement serves the rim (the same search fails the same way)
+    }
+  }
+  state.counters["clearance"] = clearance;
+  state.counters["evaluated"] = evaluated;
+  state.counters["poses"] = double(c.T_part_tcp.size());
+}
+
+BENCHMARK_CAPTURE(BM_Placement, paper/exhaustive, "paper", Search::exhaustive)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Placement, paper/early_exit, "paper", Search::early_exit)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Placement, paper/auto_table, "paper", Search::auto_table)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Placement, classic/exhaustive, "classic", Search::exhaustive)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Placement, classic/early_exit, "classic", Search::early_exit)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Placement, classic/auto_table, "classic", Search::auto_table)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Placement, boot/exhaustive, "boot", Search::exhaustive)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Placement, boot/early_exit, "boot", Search::early_exit)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Placement, boot/auto_table, "boot", Search::auto_table)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_IkAll8Opw);
 BENCHMARK(BM_IkAll8OpwPlainBaseline);

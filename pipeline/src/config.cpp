@@ -159,6 +159,22 @@ class Reader {
       value = v->get<double>();
     }
   }
+  void number_or_word(const options::Info& info, std::optional<double>& value,
+                      options::NumberOrWord shape, options::Range) {
+    if (const Json* v = find(info)) {
+      if (v->is_string()) {
+        if (v->get_ref<const std::string&>() != shape.word) {
+          fail(info.key, "must be " + std::string(shape.word) + " or a number");
+        }
+        value.reset();
+        return;
+      }
+      if (!v->is_number()) {
+        fail(info.key, "must be " + std::string(shape.word) + " or a number, not " + type_name(*v));
+      }
+      value = v->get<double>();
+    }
+  }
   void integer(const options::Info& info, int& value, options::Range) {
     if (const Json* v = find(info)) {
       if (!v->is_number_integer()) fail(info.key, "must be an integer, not " + type_name(*v));
@@ -330,6 +346,14 @@ class Writer {
   void derived_section(const Options&) {}
 
   void number(const options::Info& info, const double& value, options::Range) { put(info, value); }
+  void number_or_word(const options::Info& info, const std::optional<double>& value,
+                      options::NumberOrWord shape, options::Range) {
+    if (value) {
+      put(info, *value);
+    } else {
+      put(info, std::string(shape.word));
+    }
+  }
   void integer(const options::Info& info, const int& value, options::Range) { put(info, value); }
   void flag(const options::Info& info, const bool& value) { put(info, value); }
   void text(const options::Info& info, const std::string& value) { put(info, value); }
@@ -372,6 +396,11 @@ class Lister {
 
   void number(const options::Info& info, const double& value, options::Range range) {
     add(info, Json(value), range.describe());
+  }
+  void number_or_word(const options::Info& info, const std::optional<double>& value,
+                      options::NumberOrWord shape, options::Range range) {
+    add(info, value ? Json(*value) : Json(std::string(shape.word)),
+        std::string(shape.word) + ", or a number (" + range.describe() + ")");
   }
   void integer(const options::Info& info, const int& value, options::Range range) {
     add(info, Json(value), "integer, " + range.describe());
@@ -421,6 +450,8 @@ class SourceCollector {
   void derived_section(const Options&) {}
   template <typename... Rest>
   void number(const options::Info& info, Rest&&...) { add(info); }
+  template <typename... Rest>
+  void number_or_word(const options::Info& info, Rest&&...) { add(info); }
   template <typename... Rest>
   void integer(const options::Info& info, Rest&&...) { add(info); }
   template <typename... Rest>

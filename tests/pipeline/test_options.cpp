@@ -138,6 +138,34 @@ TEST(Options, EnumsReadTheirWordsAndRefuseOthers) {
   }
 }
 
+TEST(Options, ANumberOrAutoReadsBothAndWritesThemBack) {
+  // cell.table_z_mm: auto by default (searched), a number fixes it; the effective config writes
+  // back what was read, and reading that back gives the same.
+  const pipeline::JobConfig by_default = load_job(std::nullopt, {});
+  EXPECT_FALSE(by_default.cell.placement.table_z_mm.has_value());
+  auto effective = nlohmann::json::parse(pipeline::effective_config_json(by_default));
+  EXPECT_EQ(effective["cell"]["table_z_mm"], "auto");
+  const pipeline::JobConfig fixed = load_job(std::nullopt, {"cell.table_z_mm=-150.5"});
+  ASSERT_TRUE(fixed.cell.placement.table_z_mm.has_value());
+  EXPECT_EQ(*fixed.cell.placement.table_z_mm, -150.5);
+  effective = nlohmann::json::parse(pipeline::effective_config_json(fixed));
+  EXPECT_EQ(effective["cell"]["table_z_mm"], -150.5);
+  EXPECT_FALSE(load_job(std::nullopt, {"cell.table_z_mm=auto"}).cell.placement.table_z_mm);
+  for (const char* bad : {"cell.table_z_mm=high", "cell.table_z_mm=[1]", "cell.table_z_mm=true"}) {
+    try {
+      load_job(std::nullopt, {bad});
+      ADD_FAILURE() << bad << " was taken";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("'cell.table_z_mm' must be auto or a number"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  const CliResult r = run_cli("validate -c samples/paper.yaml --set cell.table_z_mm=.inf", "options_auto_inf");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("cell.table_z_mm"), std::string::npos) << r.err;
+}
+
 TEST(Options, NumbersBeyondADoubleAreExitTwoNamingTheKey) {
   const auto dir = scratch_dir("options_overflow");
   const auto job = dir / "job.json";

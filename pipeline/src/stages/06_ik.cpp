@@ -55,9 +55,12 @@ kinematics::JointPath place_and_solve(ChainState& state, kinematics::Spin spin) 
   state.report[names::kCellSection] = {{"part_pose_base", pose_json(state.cell.T_base_part)},
                                        {"tcp_flange", pose_json(state.cell.T_flange_tcp)},
                                        {"placement", "auto"},
-                                       {"table_z_mm", cell_config.placement.table_z_mm},
+                                       {"table_z_mm", placement.table_z_mm},
+                                       {"table_z", cell_config.placement.table_z_mm ? "config" : "auto"},
+                                       {"table_z_range_mm", placement.table_z_range_mm},
                                        {"placement_clearance", placement.clearance},
-                                       {"placements_evaluated", placement.evaluated}};
+                                       {"placements_evaluated", placement.evaluated},
+                                       {"placements_solved", placement.solved}};
   return std::move(placement.path);
 }
 

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -77,6 +78,12 @@ struct ListShape {
   std::string_view empty_word = {};
 };
 
+/// A number that may be left to the program: std::nullopt is written as `word` (cell.table_z_mm:
+/// auto), the scalar counterpart of ListShape's empty_word. Visited by `number_or_word`.
+struct NumberOrWord {
+  std::string_view word;
+};
+
 /// One value of an enum field and the word that names it in job files and reports.
 template <typename E>
 struct Choice {
@@ -133,6 +140,10 @@ class Checker {
   template <typename T>
   void integer(const Info& info, const T& value, Range range) const {
     number(info, value, range);
+  }
+  void number_or_word(const Info& info, const std::optional<double>& value, NumberOrWord,
+                      Range range) const {
+    if (value) number(info, *value, range);
   }
   void flag(const Info&, const bool&) const {}
   void text(const Info&, const std::string&) const {}
