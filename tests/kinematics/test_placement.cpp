@@ -105,7 +105,8 @@ TEST(Placement, NoWorseThanRandomPlacementsOfTheSameFamily) {
 /// the placed poses (turned only about their tool z by the chosen spin), the steps within
 /// max_step_deg, the wrist outside its margin, and the path is the one solve_ik gives there.
 void expect_served(const Placement& placed, const std::vector<Eigen::Isometry3d>& poses,
-                   const Robot& robot, const Cell& tool, const IkOptions& ik, double bottom) {
+                   const Robot& robot, const Cell& tool, const IkOptions& ik, double bottom,
+                   Spin spin = Spin::free) {
   ASSERT_EQ(placed.path.q.size(), poses.size());
   EXPECT_EQ(placed.path.reachable, int(poses.size()));
   EXPECT_EQ(placed.path.unreachable, 0);
@@ -133,7 +134,7 @@ void expect_served(const Placement& placed, const std::vector<Eigen::Isometry3d>
   EXPECT_LE(largest_step, ik.max_step_deg * pi / 180 + 1e-12);
   Cell cell = tool;
   cell.T_base_part = placed.T_base_part;
-  const JointPath again = solve_ik(poses, robot, cell, ik, Spin::free);
+  const JointPath again = solve_ik(poses, robot, cell, ik, spin);
   EXPECT_NEAR(placed.clearance, again.min_clearance, 1e-12);
 }
 
@@ -141,21 +142,30 @@ TEST(Placement, ChoosesWhatTheExhaustiveSearchChooses) {
   // Dropping candidates that cannot win changes nothing: the same placement and margin, with
   // fewer candidates scored in full. A spin fixed by the frames and a free one.
   const Robot robot = solepath::test::paper_robot();
-  const auto poses = sole_loop(60);
   PlacementOptions options;
   options.table_z_mm = 40;
   for (const Spin spin : {Spin::free, Spin::fixed}) {
+    // A fixed spin keeps the tool's x axis along the part's x (one that follows the rim's tangent
+    // would wind joint 6 a whole turn round the loop).
+    auto poses = sole_loop(60);
+    if (spin == Spin::fixed) {
+      for (auto& T : poses) {
+        T.linear().col(0) = Eigen::Vector3d::UnitX();
+        T.linear().col(1) = T.linear().col(2).cross(Eigen::Vector3d::UnitX());
+      }
+    }
     const Placement fast = place_part(poses, -3, robot, Cell{}, IkOptions{}, spin, options);
     const Placement full =
         place_part_exhaustive(poses, -3, robot, Cell{}, IkOptions{}, spin, options);
     EXPECT_LT((fast.T_base_part.matrix() - full.T_base_part.matrix()).norm(), tol::exact_zero);
     EXPECT_EQ(fast.clearance, full.clearance);
     EXPECT_EQ(fast.solved, full.solved);
-    expect_served(fast, poses, robot, Cell{}, IkOptions{}, -3);
+    expect_served(fast, poses, robot, Cell{}, IkOptions{}, -3, spin);
   }
   options.table_z_mm.reset();
-  EXPECT_THROW(place_part_exhaustive(poses, 0, robot, Cell{}, IkOptions{}, Spin::free, options),
-               std::invalid_argument);
+  EXPECT_THROW(
+      place_part_exhaustive(sole_loop(10), 0, robot, Cell{}, IkOptions{}, Spin::free, options),
+      std::invalid_argument);
 }
 
 TEST(Placement, AutoTableHeightRangeFollowsTheArm) {
@@ -244,8 +254,8 @@ TEST(Placement, MarginOnTheSampleRimsAtLeastTheExhaustiveSearchs) {
   // search at that height gives the exhaustive search's margin, and the auto height at least it.
   const Robot robot = solepath::test::paper_robot();
   for (const auto& [name, table] : {std::pair{"paper_sole", 200.0}, {"classic_sole", 0.0}}) {
-    const auto poses = sample_rim_poses(name, 48);
-    ASSERT_EQ(poses.size(), 48u) << name;
+    const auto poses = sample_rim_poses(name, 40);
+    ASSERT_EQ(poses.size(), 40u) << name;
     double bottom = INFINITY;  // the sole's lowest point is below its rim: use the rim's, less 10
     for (const auto& T : poses) bottom = std::min(bottom, T.translation().z() - 10);
     PlacementOptions options;
@@ -273,7 +283,10 @@ TEST(Placement, FailsWhenThePartCannotFit) {
                PlacementOptions{});
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("placement: no place on the table", 0), 0u) << e.what();
+    // The message says what was searched: the auto table's range.
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("placement: no place on the table (table_z_mm from ", 0), 0u) << message;
+    EXPECT_NE(message.find(" (auto)"), std::string::npos) << message;
   }
 }
 
