@@ -46,14 +46,14 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kRadii = 8;
 constexpr int kAzimuths = 13;
 constexpr int kTurns = 12;            // rotations about z, every 30 deg
-constexpr int kHeights = 5;           // table heights of the grid when cell.table_z_mm is auto
+constexpr int kHeights = 3;           // table heights of the grid when cell.table_z_mm is auto
 constexpr int kScoredPoses = 24;      // poses scored per candidate
 constexpr int kScoredSpins = 12;      // spin samples per scored pose when the spin is free
 constexpr int kRefined = 6;           // grid cells refined and solved in full
 constexpr int kRefineHalvings = 4;
 constexpr int kRefineBatches = 4;     // batches of kRefined cells tried while every one fails
 constexpr int kKept = kRefined * kRefineBatches;  // grid cells the refinement may need
-constexpr std::size_t kGridChunk = 256;           // grid cells scored between raises of the bar
+constexpr std::size_t kGridChunk = 64;            // grid cells scored between raises of the bar
 constexpr double kImprovement = 1e-9;             // a compass step must gain more than this
 
 struct Candidate {
