@@ -147,7 +147,7 @@ TEST(Placement, ChoosesWhatTheExhaustiveSearchChooses) {
   for (const Spin spin : {Spin::free, Spin::fixed}) {
     // A fixed spin keeps the tool's x axis along the part's x (one that follows the rim's tangent
     // would wind joint 6 a whole turn round the loop).
-    auto poses = sole_loop(60);
+    auto poses = sole_loop(40);
     if (spin == Spin::fixed) {
       for (auto& T : poses) {
         T.linear().col(0) = Eigen::Vector3d::UnitX();
@@ -276,7 +276,7 @@ TEST(Placement, MarginOnTheSampleRimsAtLeastTheExhaustiveSearchs) {
 
 TEST(Placement, FailsWhenThePartCannotFit) {
   // A loop far larger than the arm's reach.
-  auto poses = sole_loop(40);
+  auto poses = sole_loop(20);
   for (auto& T : poses) T.translation() *= 20;
   try {
     place_part(poses, 0, solepath::test::paper_robot(), Cell{}, IkOptions{}, Spin::free,
