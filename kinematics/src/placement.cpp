@@ -47,6 +47,7 @@ constexpr int kRadii = 8;
 constexpr int kAzimuths = 13;
 constexpr int kTurns = 12;            // rotations about z, every 30 deg
 constexpr int kHeights = 3;           // table heights of the grid when cell.table_z_mm is auto
+constexpr int kFallbackHeights = 5;   // fixed heights searched when the auto search serves none
 constexpr int kScoredPoses = 24;      // poses scored per candidate
 constexpr int kScoredSpins = 12;      // spin samples per scored pose when the spin is free
 constexpr int kRefined = 6;           // grid cells refined and solved in full
@@ -456,14 +457,42 @@ Placement place_part(const std::vector<Eigen::Isometry3d>& T_part_tcp, double pa
                      const Robot& robot, const Cell& cell, const IkOptions& ik_options,
                      Spin spin, const PlacementOptions& options) {
   check_input(T_part_tcp, part_bottom_z_mm, robot, ik_options, options);
-  std::array<double, 2> range{};
   if (options.table_z_mm) {
-    range = {*options.table_z_mm, *options.table_z_mm};
-  } else {
-    range = auto_table_z_range_mm(robot, cell, mean_rim_height(T_part_tcp, part_bottom_z_mm));
+    return search_placement(T_part_tcp, part_bottom_z_mm, robot, cell, ik_options, spin, options,
+                            *options.table_z_mm, *options.table_z_mm, true);
   }
-  return search_placement(T_part_tcp, part_bottom_z_mm, robot, cell, ik_options, spin, options,
-                          range[0], range[1], true);
+  const std::array<double, 2> range =
+      auto_table_z_range_mm(robot, cell, mean_rim_height(T_part_tcp, part_bottom_z_mm));
+  try {
+    return search_placement(T_part_tcp, part_bottom_z_mm, robot, cell, ik_options, spin, options,
+                            range[0], range[1], true);
+  } catch (const std::runtime_error& searched) {
+    // The cheap score misses continuity, and with the height free its best cells can all end
+    // where the full solve fails (a small arm with tight joint steps: samples/boot.yaml) while
+    // a height between them serves. Then each of kFallbackHeights fixed heights over the range
+    // is searched on its own, and the best placement any of them serves is kept.
+    std::optional<Placement> best;
+    int evaluated = 0, solved = 0;
+    for (int k = 0; k < kFallbackHeights; ++k) {
+      const double z = range[0] + (range[1] - range[0]) * k / (kFallbackHeights - 1);
+      try {
+        Placement p = search_placement(T_part_tcp, part_bottom_z_mm, robot, cell, ik_options,
+                                       spin, options, z, z, true);
+        evaluated += p.evaluated;
+        solved += p.solved;
+        if (!best || p.clearance > best->clearance) best = std::move(p);
+      } catch (const std::runtime_error&) {
+      }
+    }
+    if (!best) {
+      throw std::runtime_error(std::string(searched.what()) + "; nor at any of " +
+                               std::to_string(kFallbackHeights) + " fixed heights over that range");
+    }
+    best->table_z_range_mm = range;
+    best->evaluated = evaluated;
+    best->solved = solved;
+    return *best;
+  }
 }
 
 Placement place_part_exhaustive(const std::vector<Eigen::Isometry3d>& T_part_tcp,

@@ -276,7 +276,8 @@ TEST(Placement, MarginOnTheSampleRimsAtLeastTheExhaustiveSearchs) {
 
 TEST(Placement, FailsWhenThePartCannotFit) {
   // A loop far larger than the arm's reach.
-  auto poses = sole_loop(20);
+  // Few poses: with the height auto a failing search also tries 5 fixed heights.
+  auto poses = sole_loop(8);
   for (auto& T : poses) T.translation() *= 20;
   try {
     place_part(poses, 0, solepath::test::paper_robot(), Cell{}, IkOptions{}, Spin::free,
@@ -287,6 +288,7 @@ TEST(Placement, FailsWhenThePartCannotFit) {
     const std::string message = e.what();
     EXPECT_EQ(message.rfind("placement: no place on the table (table_z_mm from ", 0), 0u) << message;
     EXPECT_NE(message.find(" (auto)"), std::string::npos) << message;
+    EXPECT_NE(message.find("nor at any of 5 fixed heights"), std::string::npos) << message;
   }
 }
 
