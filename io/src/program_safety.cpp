@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 namespace solepath::io {
@@ -200,11 +201,31 @@ void SafetyOptions::validate() const {
   positive("line_step_deg", line_step_deg);
 }
 
+std::vector<kinematics::ToolSolid> tool_body_solids(double body_radius_mm, double body_length_mm,
+                                                    double nozzle_length_mm,
+                                                    const Eigen::Isometry3d& T_flange_tcp) {
+  if (!(body_radius_mm > 0 && body_length_mm > 0)) return {};
+  // The body on the TCP's z axis, from far to near (z negative: behind the TCP).
+  const double near = -nozzle_length_mm;
+  double far = -(nozzle_length_mm + body_length_mm);
+  // What lies behind the flange's plane is the arm's, not the tool's: the axis point z e_z is in
+  // front of the flange where (z e_z - p) . n >= 0, p and n the flange's origin and z in the TCP.
+  const Eigen::Isometry3d T_tcp_flange = T_flange_tcp.inverse();
+  const Eigen::Vector3d p = T_tcp_flange.translation(), n = T_tcp_flange.linear().col(2);
+  if (n.z() > 1e-9) far = std::max(far, p.dot(n) / n.z());
+  if (!(near - far > 1e-9)) return {};
+  kinematics::ToolSolid body;
+  body.solid = kinematics::Solid::make_cylinder(body_radius_mm, near - far);
+  body.T_tcp_solid = Eigen::Isometry3d(Eigen::Translation3d(0, 0, (near + far) / 2));
+  return {body};
+}
+
 SafetyReport check_program_safety(const kinematics::Trajectory& trajectory,
                                   const kinematics::Robot& robot, const kinematics::Cell& cell,
                                   const geometry::RayCaster* sole,
                                   const Eigen::Isometry3d& T_mesh_part,
-                                  const SafetyOptions& options) {
+                                  const SafetyOptions& options,
+                                  const CollisionSetup* collision) {
   options.validate();
   if (options.body_radius_mm > 0 && !sole) {
     throw std::invalid_argument("body_radius_mm = " + number(options.body_radius_mm) +
@@ -255,6 +276,46 @@ SafetyReport check_program_safety(const kinematics::Trajectory& trajectory,
   }
 
   PoseChecks pose_checks(robot, cell, sole, T_mesh_part, options, problems, report);
+
+  // The whole-arm collision check: one model per pair (docs/safety.md): the tool's body against
+  // the sole is the Embree cage's above when it runs, FCL's everything else.
+  std::optional<kinematics::ArmCollisionChecker> arm;
+  if (collision) {
+    kinematics::ArmCollisionOptions arm_options;
+    arm_options.clearance_mm = collision->clearance_mm;
+    arm_options.nozzle_length_mm = collision->nozzle_length_mm;
+    arm_options.tool_against_sole = !(options.body_radius_mm > 0 && sole);
+    arm.emplace(robot, cell.T_flange_tcp, collision->tool, collision->cell, arm_options);
+  }
+  // The joint motion from a to b at samples no joint moves more than sample_step_deg apart.
+  auto sample_motion = [&](const kinematics::Joints& a, const kinematics::Joints& b,
+                           const std::string& where, bool include_a) {
+    if (!arm) return;
+    int joint = 0;
+    const double step = std::max(collision->sample_step_deg * kDegToRad, 1e-9);
+    const int samples = std::max(1, static_cast<int>(std::ceil(largest_step(a, b, joint) / step)));
+    for (int k = include_a ? 0 : 1; k <= samples; ++k) {
+      kinematics::Joints q;
+      for (std::size_t j = 0; j < 6; ++j) q[j] = a[j] + (b[j] - a[j]) * k / samples;
+      const std::string at = samples > 1 && k < samples
+                                 ? where + " (sample " + std::to_string(k) + " of " + std::to_string(samples) + ")"
+                                 : where;
+      for (const kinematics::Contact& c : arm->check(q, at)) {
+        const kinematics::PairClearance& pair = arm->pairs()[static_cast<std::size_t>(c.pair)];
+        problems.add("collision " + pair.a + " " + pair.b,
+                     at + ": " + pair.a + " and " + pair.b + " are " +
+                         number(std::round(c.distance_mm * 100) / 100) +
+                         " mm apart, less than cell.clearance_mm = " + number(collision->clearance_mm));
+      }
+    }
+  };
+  if (arm) {
+    if (collision->home) {
+      sample_motion(*collision->home, rows.front().q, "the joint move from home to row 0", true);
+    } else {
+      sample_motion(rows.front().q, rows.front().q, row_label(0, rows.front().segment), true);
+    }
+  }
   const Eigen::Isometry3d T_tcp_flange = cell.T_flange_tcp.inverse();
   const double max_step = options.max_step_deg * kDegToRad;
 
@@ -332,6 +393,7 @@ SafetyReport check_program_safety(const kinematics::Trajectory& trajectory,
         followed = false;
         break;
       }
+      sample_motion(q, next, k < pieces ? where : label, false);
       q = next;
       if (k < pieces) pose_checks.check(where, T, q);
     }
@@ -344,6 +406,11 @@ SafetyReport check_program_safety(const kinematics::Trajectory& trajectory,
       }
     }
   }
+  if (arm) {
+    report.clearance = arm->pairs();
+    report.collision_poses = arm->poses_checked();
+    report.collision_queries = arm->distance_queries();
+  }
   report.problems = problems.lines();
   return report;
 }
@@ -352,8 +419,10 @@ SafetyReport require_safe_program(const kinematics::Trajectory& trajectory,
                                   const kinematics::Robot& robot, const kinematics::Cell& cell,
                                   const geometry::RayCaster* sole,
                                   const Eigen::Isometry3d& T_mesh_part,
-                                  const SafetyOptions& options, bool force) {
-  SafetyReport report = check_program_safety(trajectory, robot, cell, sole, T_mesh_part, options);
+                                  const SafetyOptions& options, bool force,
+                                  const CollisionSetup* collision) {
+  SafetyReport report =
+      check_program_safety(trajectory, robot, cell, sole, T_mesh_part, options, collision);
   if (!report.safe() && !force) {
     std::string message = report.problems.front();
     if (report.problems.size() > 1) {

@@ -162,6 +162,38 @@ class RobotParser {
     return out;
   }
 
+  // collision: 6 lists (links 1 to 6) of capsules {a_mm: [x, y, z], b_mm: [x, y, z], radius_mm},
+  // in the link frames of robot.hpp (link_frames).
+  std::vector<std::vector<kinematics::Capsule>> collision(const YAML::Node& node) const {
+    if (!node.IsSequence() || node.size() != 6) {
+      fail("key 'collision' must be a list of 6 lists of capsules (links 1 to 6)" + at_line(node));
+    }
+    std::vector<std::vector<kinematics::Capsule>> out(6);
+    for (std::size_t i = 0; i < 6; ++i) {
+      const std::string key = "collision[" + std::to_string(i) + "]";
+      const YAML::Node list = node[i];
+      if (!list.IsSequence()) fail("key '" + key + "' must be a list of capsules" + at_line(list));
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        const std::string prefix = key + "[" + std::to_string(k) + "].";
+        const YAML::Node c = list[k];
+        if (!c.IsMap()) fail("key '" + key + "[" + std::to_string(k) + "]' must be a mapping" + at_line(c));
+        check_keys(c, {"a_mm", "b_mm", "radius_mm"}, prefix);
+        const std::vector<double> a = numbers(required(c, "a_mm", prefix), prefix + "a_mm", 3);
+        const std::vector<double> b = numbers(required(c, "b_mm", prefix), prefix + "b_mm", 3);
+        kinematics::Capsule capsule;
+        capsule.a_mm = Eigen::Vector3d(a[0], a[1], a[2]);
+        capsule.b_mm = Eigen::Vector3d(b[0], b[1], b[2]);
+        capsule.radius_mm = number(required(c, "radius_mm", prefix), prefix + "radius_mm");
+        if (!(std::isfinite(capsule.radius_mm) && capsule.radius_mm > 0) ||
+            !capsule.a_mm.allFinite() || !capsule.b_mm.allFinite()) {
+          fail("key '" + prefix + "radius_mm' must be positive and the ends finite" + at_line(c));
+        }
+        out[i].push_back(capsule);
+      }
+    }
+    return out;
+  }
+
   std::array<int, 6> six_signs(const YAML::Node& node, const std::string& key) const {
     if (!node.IsSequence() || node.size() != 6) {
       fail("key '" + key + "' must be a list of 6 integers (1 or -1)" + at_line(node));
@@ -188,7 +220,7 @@ class RobotParser {
         "name",      "vendor",          "verified",        "notes",
         "opw",       "offsets_deg",     "signs",           "lower_deg",
         "upper_deg", "max_speed_deg_s", "max_accel_deg_s2", "class",
-        "ur",        "links"};
+        "ur",        "links",           "collision",       "home_deg"};
     check_keys(root, keys, "");
 
     kinematics::Robot robot;
@@ -244,6 +276,9 @@ class RobotParser {
         six_numbers(required(root, "max_accel_deg_s2", ""), "max_accel_deg_s2", kDegToRad);
     // Optional mass data for simulate's rigid_body plant (docs/stages/simulate.md).
     if (root["links"]) robot.links = links(root["links"]);
+    // Optional collision model and home for the whole-arm check (docs/robots.md, docs/safety.md).
+    if (root["collision"]) robot.collision = collision(root["collision"]);
+    if (root["home_deg"]) robot.home = six_numbers(root["home_deg"], "home_deg", kDegToRad);
 
     try {
       robot.validate();

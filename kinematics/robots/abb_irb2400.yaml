@@ -27,3 +27,25 @@ links:
   - {mass_kg: 22.8, com_mm: [0, 0, -251.7], inertia_kg_m2: [0.4058, 0.4058, 0.03184, 0, 0, 0], armature_kg_m2: 4.407}
   - {mass_kg: 11.4, com_mm: [0, 0, 25.5], inertia_kg_m2: [0.01201, 0.01201, 0.0103, 0, 0, 0], armature_kg_m2: 4.407}
   - {mass_kg: 7.6, com_mm: [0, 0, -25.5], inertia_kg_m2: [0.002883, 0.002883, 0.002471, 0, 0, 0], armature_kg_m2: 2.35}
+# Collision model for the whole-arm check (docs/safety.md): capsules per link in the link
+# frames of docs/robots.md (link_frames), laid along the kinematic lengths above.
+# ABB's dimension drawing of the IRB 2400 (product specification IRB 2400, "Dimensions") is the
+# reference; the radii below are ESTIMATES (housing half widths as recalled), not measured from it.
+collision:
+  - # link 1
+    - {a_mm: [0, 0, 215.2], b_mm: [0, 0, 615], radius_mm: 200}
+    - {a_mm: [0, 0, 615], b_mm: [100, 0, 615], radius_mm: 110}
+  - # link 2
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 705], radius_mm: 110}
+  - # link 3
+    - {a_mm: [0, 0, 0], b_mm: [-135, 0, 0], radius_mm: 90}
+    - {a_mm: [-135, 0, 0], b_mm: [-135, 0, 685], radius_mm: 90}
+  - # link 4
+    - {a_mm: [0, 0, -70], b_mm: [0, 0, 0], radius_mm: 70}
+  - # link 5
+    - {a_mm: [0, -70, 0], b_mm: [0, 70, 0], radius_mm: 65}
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 75], radius_mm: 40}
+  - # link 6
+    - {a_mm: [0, 0, -10], b_mm: [0, 0, 0], radius_mm: 40}
+# Home: ABB's calibration position (every axis 0: upper arm up, forearm forward).
+home_deg: [0, 0, 0, 0, 0, 0]

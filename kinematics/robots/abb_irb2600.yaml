@@ -26,3 +26,25 @@ links:
   - {mass_kg: 16.32, com_mm: [0, 0, -265], inertia_kg_m2: [0.3221, 0.3221, 0.02527, 0, 0, 0], armature_kg_m2: 2.524}
   - {mass_kg: 8.16, com_mm: [0, 0, 25.5], inertia_kg_m2: [0.008598, 0.008598, 0.00737, 0, 0, 0], armature_kg_m2: 2.524}
   - {mass_kg: 5.44, com_mm: [0, 0, -25.5], inertia_kg_m2: [0.002063, 0.002063, 0.001769, 0, 0, 0], armature_kg_m2: 1.346}
+# Collision model for the whole-arm check (docs/safety.md): capsules per link in the link
+# frames of docs/robots.md (link_frames), laid along the kinematic lengths above.
+# ABB's dimension drawing of the IRB 2600 (product specification IRB 2600, "Dimensions") is the
+# reference; the radii below are ESTIMATES (housing half widths as recalled), not measured from it.
+collision:
+  - # link 1
+    - {a_mm: [0, 0, 155.8], b_mm: [0, 0, 445], radius_mm: 190}
+    - {a_mm: [0, 0, 445], b_mm: [150, 0, 445], radius_mm: 110}
+  - # link 2
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 700], radius_mm: 110}
+  - # link 3
+    - {a_mm: [0, 0, 0], b_mm: [-115, 0, 0], radius_mm: 90}
+    - {a_mm: [-115, 0, 0], b_mm: [-115, 0, 725], radius_mm: 90}
+  - # link 4
+    - {a_mm: [0, 0, -70], b_mm: [0, 0, 0], radius_mm: 70}
+  - # link 5
+    - {a_mm: [0, -70, 0], b_mm: [0, 70, 0], radius_mm: 65}
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 75], radius_mm: 40}
+  - # link 6
+    - {a_mm: [0, 0, -10], b_mm: [0, 0, 0], radius_mm: 40}
+# Home: ABB's calibration position (every axis 0: upper arm up, forearm forward).
+home_deg: [0, 0, 0, 0, 0, 0]

@@ -27,3 +27,25 @@ links:
   - {mass_kg: 25.5, com_mm: [0, 0, -320], inertia_kg_m2: [0.7338, 0.7338, 0.05758, 0, 0, 0], armature_kg_m2: 5.31}
   - {mass_kg: 12.75, com_mm: [0, 0, 40.5], inertia_kg_m2: [0.03389, 0.03389, 0.02905, 0, 0, 0], armature_kg_m2: 5.31}
   - {mass_kg: 8.5, com_mm: [0, 0, -40.5], inertia_kg_m2: [0.008133, 0.008133, 0.006971, 0, 0, 0], armature_kg_m2: 2.832}
+# Collision model for the whole-arm check (docs/safety.md): capsules per link in the link
+# frames of docs/robots.md (link_frames), laid along the kinematic lengths above.
+# ABB's dimension drawing of the IRB 4600 (product specification IRB 4600, "Dimensions") is the
+# reference; the radii below are ESTIMATES (housing half widths as recalled), not measured from it.
+collision:
+  - # link 1
+    - {a_mm: [0, 0, 173.2], b_mm: [0, 0, 495], radius_mm: 250}
+    - {a_mm: [0, 0, 495], b_mm: [175, 0, 495], radius_mm: 150}
+  - # link 2
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 900], radius_mm: 150}
+  - # link 3
+    - {a_mm: [0, 0, 0], b_mm: [-175, 0, 0], radius_mm: 120}
+    - {a_mm: [-175, 0, 0], b_mm: [-175, 0, 870], radius_mm: 120}
+  - # link 4
+    - {a_mm: [0, 0, -90], b_mm: [0, 0, 0], radius_mm: 90}
+  - # link 5
+    - {a_mm: [0, -90, 0], b_mm: [0, 90, 0], radius_mm: 80}
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 125], radius_mm: 60}
+  - # link 6
+    - {a_mm: [0, 0, -10], b_mm: [0, 0, 0], radius_mm: 60}
+# Home: ABB's calibration position (every axis 0: upper arm up, forearm forward).
+home_deg: [0, 0, 0, 0, 0, 0]

@@ -28,3 +28,25 @@ links:
   - {mass_kg: 71.4, com_mm: [0, 0, -426.7], inertia_kg_m2: [3.653, 3.653, 0.2866, 0, 0, 0], armature_kg_m2: 29.54}
   - {mass_kg: 35.7, com_mm: [0, 0, 70.5], inertia_kg_m2: [0.2875, 0.2875, 0.2464, 0, 0, 0], armature_kg_m2: 29.54}
   - {mass_kg: 23.8, com_mm: [0, 0, -70.5], inertia_kg_m2: [0.069, 0.069, 0.05915, 0, 0, 0], armature_kg_m2: 15.75}
+# Collision model for the whole-arm check (docs/safety.md): capsules per link in the link
+# frames of docs/robots.md (link_frames), laid along the kinematic lengths above.
+# FANUC's outline drawing of the R-2000iB (R-2000iB mechanical unit operator's manual, "Robot
+# outline and operation area") is the reference; the radii below are ESTIMATES, not measured from it.
+collision:
+  - # link 1
+    - {a_mm: [0, 0, 210], b_mm: [0, 0, 600], radius_mm: 350}
+    - {a_mm: [0, 0, 600], b_mm: [720, 0, 600], radius_mm: 200}
+  - # link 2
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 1075], radius_mm: 200}
+  - # link 3
+    - {a_mm: [0, 0, 0], b_mm: [-225, 0, 0], radius_mm: 160}
+    - {a_mm: [-225, 0, 0], b_mm: [-225, 0, 1150], radius_mm: 160}
+  - # link 4
+    - {a_mm: [0, 0, -130], b_mm: [0, 0, 0], radius_mm: 130}
+  - # link 5
+    - {a_mm: [0, -120, 0], b_mm: [0, 120, 0], radius_mm: 110}
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 225], radius_mm: 80}
+  - # link 6
+    - {a_mm: [0, 0, -10], b_mm: [0, 0, 0], radius_mm: 80}
+# Home: FANUC's zero position (every axis 0: J2 arm up, J3 arm forward).
+home_deg: [0, 0, 0, 0, 0, 0]

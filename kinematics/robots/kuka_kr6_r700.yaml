@@ -28,3 +28,26 @@ links:
   - {mass_kg: 3, com_mm: [0, 0, -121.7], inertia_kg_m2: [0.01248, 0.01248, 0.0009792, 0, 0, 0], armature_kg_m2: 0.15}
   - {mass_kg: 1.5, com_mm: [0, 0, 24], inertia_kg_m2: [0.0014, 0.0014, 0.0012, 0, 0, 0], armature_kg_m2: 0.15}
   - {mass_kg: 1, com_mm: [0, 0, -24], inertia_kg_m2: [0.000336, 0.000336, 0.000288, 0, 0, 0], armature_kg_m2: 0.08}
+# Collision model for the whole-arm check (docs/safety.md): capsules per link in the link
+# frames of docs/robots.md (link_frames), laid along the kinematic lengths above.
+# KUKA's dimension drawing of the KR 6 R700 sixx (KR AGILUS sixx specification, "Dimensions"
+# figure) is the reference; the radii below are ESTIMATES (the housings' half widths as recalled from
+# it: turret 200 mm wide, arms 110-130 mm, ISO 9409-1-31.5 flange), not measured from the document.
+collision:
+  - # link 1
+    - {a_mm: [0, 0, 140], b_mm: [0, 0, 400], radius_mm: 100}
+    - {a_mm: [0, 0, 400], b_mm: [25, 0, 400], radius_mm: 65}
+  - # link 2
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 315], radius_mm: 65}
+  - # link 3
+    - {a_mm: [0, 0, 0], b_mm: [-35, 0, 0], radius_mm: 55}
+    - {a_mm: [-35, 0, 0], b_mm: [-35, 0, 320], radius_mm: 55}
+  - # link 4
+    - {a_mm: [0, 0, -45], b_mm: [0, 0, 0], radius_mm: 45}
+  - # link 5
+    - {a_mm: [0, -45, 0], b_mm: [0, 45, 0], radius_mm: 40}
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 70], radius_mm: 20}
+  - # link 6
+    - {a_mm: [0, 0, -10], b_mm: [0, 0, 0], radius_mm: 20}
+# Home: KUKA's HOME ($H_POS as delivered: A2 -90, A3 +90, the rest 0).
+home_deg: [0, -90, 90, 0, 0, 0]

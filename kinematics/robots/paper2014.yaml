@@ -30,3 +30,26 @@ links:
   - {mass_kg: 1.8, com_mm: [0, 0, -86.67], inertia_kg_m2: [0.003799, 0.003799, 0.0002981, 0, 0, 0], armature_kg_m2: 0.06402}
   - {mass_kg: 0.9, com_mm: [0, 0, 58.5], inertia_kg_m2: [0.004991, 0.004991, 0.004278, 0, 0, 0], armature_kg_m2: 0.06402}
   - {mass_kg: 0.6, com_mm: [0, 0, -58.5], inertia_kg_m2: [0.001198, 0.001198, 0.001027, 0, 0, 0], armature_kg_m2: 0.03415}
+# Collision model for the whole-arm check (docs/safety.md): capsules per link in the link
+# frames of docs/robots.md (link_frames), laid along the kinematic lengths above.
+# The paper gives no drawing (PAPER.md): every radius below is an ESTIMATE for a small arm.
+# Link 6 is the glue gun (c4 reaches its tip): the tool.body_* default gun, 15 mm round from
+# 10 mm (the nozzle) to 160 mm behind the tip, behind a 40 mm wrist neck on link 5.
+collision:
+  - # link 1
+    - {a_mm: [0, 0, 105], b_mm: [0, 0, 300], radius_mm: 90}
+    - {a_mm: [0, 0, 300], b_mm: [150, 0, 300], radius_mm: 50}
+  - # link 2
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 260], radius_mm: 50}
+  - # link 3
+    - {a_mm: [0, 0, 0], b_mm: [-60, 0, 0], radius_mm: 45}
+    - {a_mm: [-60, 0, 0], b_mm: [-60, 0, 220], radius_mm: 45}
+  - # link 4
+    - {a_mm: [0, 0, -40], b_mm: [0, 0, 0], radius_mm: 40}
+  - # link 5
+    - {a_mm: [0, -45, 0], b_mm: [0, 45, 0], radius_mm: 40}
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 40], radius_mm: 40}
+  - # link 6
+    - {a_mm: [0, 0, -145], b_mm: [0, 0, -25], radius_mm: 15}
+# Home: every joint 0 (upper arm up, forearm forward).
+home_deg: [0, 0, 0, 0, 0, 0]

@@ -27,3 +27,24 @@ links:
   - {mass_kg: 1.62, com_mm: [0, 0, -75], inertia_kg_m2: [0.002561, 0.002561, 0.0002009, 0, 0, 0], armature_kg_m2: 0.05371}
   - {mass_kg: 0.81, com_mm: [0, 0, 19.5], inertia_kg_m2: [0.0004991, 0.0004991, 0.0004278, 0, 0, 0], armature_kg_m2: 0.05371}
   - {mass_kg: 0.54, com_mm: [0, 0, -19.5], inertia_kg_m2: [0.0001198, 0.0001198, 0.0001027, 0, 0, 0], armature_kg_m2: 0.02865}
+# Collision model for the whole-arm check (docs/safety.md): capsules per link in the link
+# frames of docs/robots.md (link_frames), laid along the kinematic lengths above.
+# Staubli's dimension drawing of the TX40 (TX40 arm instruction manual, "Dimensions") is the
+# reference; the radii below are ESTIMATES, not measured from it.
+collision:
+  - # link 1
+    - {a_mm: [0, 0, 112], b_mm: [0, 0, 320], radius_mm: 80}
+  - # link 2
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 225], radius_mm: 50}
+  - # link 3
+    - {a_mm: [0, 0, 0], b_mm: [0, 35, 0], radius_mm: 40}
+    - {a_mm: [0, 35, 0], b_mm: [0, 35, 190], radius_mm: 40}
+  - # link 4
+    - {a_mm: [0, 0, -35], b_mm: [0, 0, 0], radius_mm: 35}
+  - # link 5
+    - {a_mm: [0, -40, 0], b_mm: [0, 40, 0], radius_mm: 30}
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 55], radius_mm: 20}
+  - # link 6
+    - {a_mm: [0, 0, -10], b_mm: [0, 0, 0], radius_mm: 20}
+# Home: every joint 0 of this preset's convention (upper arm up, forearm forward).
+home_deg: [0, 0, 0, 0, 0, 0]

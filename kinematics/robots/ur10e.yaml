@@ -20,3 +20,25 @@ lower_deg: [-360, -360, -360, -360, -360, -360]
 upper_deg: [360, 360, 360, 360, 360, 360]
 max_speed_deg_s: [120, 120, 180, 180, 180, 180]
 max_accel_deg_s2: [600, 600, 800, 800, 800, 800]
+# Collision model for the whole-arm check (docs/safety.md): capsules per link in the link
+# frames of docs/robots.md (link_frames), laid along the kinematic lengths above.
+# Universal Robots' dimension drawing of the UR10e (UR10e technical specifications / user manual,
+# "Dimensions") is the reference; the radii and the tube offsets along the joint axes (upper arm
+# at 176 mm, forearm at 39 mm in DH frames 1-3) are ESTIMATES as recalled from it, not measured.
+collision:
+  - # link 1
+    - {a_mm: [0, -108.4, 0], b_mm: [0, 0, 0], radius_mm: 75}
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 176], radius_mm: 75}
+  - # link 2
+    - {a_mm: [612.7, 0, 176], b_mm: [0, 0, 176], radius_mm: 55}
+    - {a_mm: [0, 0, 176], b_mm: [0, 0, 39], radius_mm: 45}
+  - # link 3
+    - {a_mm: [571.5, 0, 39], b_mm: [0, 0, 39], radius_mm: 45}
+  - # link 4
+    - {a_mm: [0, -135.2, 0], b_mm: [0, 0, 0], radius_mm: 45}
+  - # link 5
+    - {a_mm: [0, 119.8, 0], b_mm: [0, 0, 0], radius_mm: 45}
+  - # link 6
+    - {a_mm: [0, 0, -116.5], b_mm: [0, 0, 0], radius_mm: 32}
+# Home: UR's upright pose (base 0, shoulder -90, elbow 0, wrist 1 -90, wrist 2 0, wrist 3 0).
+home_deg: [0, -90, 0, -90, 0, 0]

@@ -19,3 +19,25 @@ lower_deg: [-360, -360, -360, -360, -360, -360]
 upper_deg: [360, 360, 360, 360, 360, 360]
 max_speed_deg_s: [180, 180, 180, 180, 180, 180]
 max_accel_deg_s2: [800, 800, 800, 800, 800, 800]
+# Collision model for the whole-arm check (docs/safety.md): capsules per link in the link
+# frames of docs/robots.md (link_frames), laid along the kinematic lengths above.
+# Universal Robots' dimension drawing of the UR5e (UR5e technical specifications / user manual,
+# "Dimensions") is the reference; the radii and the tube offsets along the joint axes (upper arm
+# at 138 mm, forearm at 7 mm in DH frames 1-3) are ESTIMATES as recalled from it, not measured.
+collision:
+  - # link 1
+    - {a_mm: [0, -97.5, 0], b_mm: [0, 0, 0], radius_mm: 60}
+    - {a_mm: [0, 0, 0], b_mm: [0, 0, 138], radius_mm: 60}
+  - # link 2
+    - {a_mm: [425, 0, 138], b_mm: [0, 0, 138], radius_mm: 45}
+    - {a_mm: [0, 0, 138], b_mm: [0, 0, 7], radius_mm: 38}
+  - # link 3
+    - {a_mm: [392.2, 0, 7], b_mm: [0, 0, 7], radius_mm: 38}
+  - # link 4
+    - {a_mm: [0, -126.3, 0], b_mm: [0, 0, 0], radius_mm: 38}
+  - # link 5
+    - {a_mm: [0, 99.7, 0], b_mm: [0, 0, 0], radius_mm: 38}
+  - # link 6
+    - {a_mm: [0, 0, -99.6], b_mm: [0, 0, 0], radius_mm: 32}
+# Home: UR's upright pose (base 0, shoulder -90, elbow 0, wrist 1 -90, wrist 2 0, wrist 3 0).
+home_deg: [0, -90, 0, -90, 0, 0]

@@ -35,9 +35,14 @@ int opw_inverse(const OpwParameters& p, const Eigen::Isometry3d& T_base_flange,
 /// Configuration index of OPW model joints (see configuration_index).
 int opw_configuration(const OpwParameters& p, const Joints& m) noexcept;
 
+/// The six link frames of an OPW arm for model joints m (see link_frames).
+std::array<Eigen::Isometry3d, 6> opw_link_frames(const OpwParameters& p, const Joints& m) noexcept;
+
 Eigen::Isometry3d ur_forward(const UrParameters& p, const Joints& m) noexcept;
 int ur_inverse(const UrParameters& p, const Eigen::Isometry3d& T_base_flange,
                std::array<Joints, 8>& out) noexcept;
+/// UR's six Denavit-Hartenberg frames for model joints m (see link_frames).
+std::array<Eigen::Isometry3d, 6> ur_link_frames(const UrParameters& p, const Joints& m) noexcept;
 int ur_configuration(const UrParameters& p, const Joints& m) noexcept;
 
 /// atan(t) for |t| <= tan(pi/8): t + t z P(z), z = t^2, with P the degree-11 Chebyshev

@@ -67,6 +67,28 @@ Eigen::Isometry3d opw_forward(const OpwParameters& p, const Joints& m) noexcept 
   return T;
 }
 
+std::array<Eigen::Isometry3d, 6> opw_link_frames(const OpwParameters& p, const Joints& m) noexcept {
+  // The chain of the model above, one joint at a time (dynamics.cpp walks the same one).
+  auto about = [](double angle, const Eigen::Vector3d& axis) {
+    return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+  };
+  std::array<Eigen::Isometry3d, 6> T;
+  for (auto& t : T) t = Eigen::Isometry3d::Identity();
+  T[0].linear() = about(m[0], Eigen::Vector3d::UnitZ());
+  T[1].linear() = T[0].linear() * about(m[1], Eigen::Vector3d::UnitY());
+  T[1].translation() = T[0].linear() * Eigen::Vector3d(p.a1, 0, p.c1);
+  T[2].linear() = T[1].linear() * about(m[2], Eigen::Vector3d::UnitY());
+  T[2].translation() = T[1].translation() + T[1].linear() * Eigen::Vector3d(0, 0, p.c2);
+  const Eigen::Vector3d wrist_centre = T[2].translation() + T[2].linear() * Eigen::Vector3d(p.a2, p.b, p.c3);
+  T[3].linear() = T[2].linear() * about(m[3], Eigen::Vector3d::UnitZ());
+  T[3].translation() = wrist_centre;
+  T[4].linear() = T[3].linear() * about(m[4], Eigen::Vector3d::UnitY());
+  T[4].translation() = wrist_centre;
+  T[5].linear() = T[4].linear() * about(m[5], Eigen::Vector3d::UnitZ());
+  T[5].translation() = wrist_centre + p.c4 * T[5].linear().col(2);
+  return T;
+}
+
 SOLEPATH_IK_CLONES int opw_inverse(const OpwParameters& p, const Eigen::Isometry3d& T_base_flange,
                                    std::array<Joints, 8>& out) noexcept {
   const Eigen::Matrix3d& R = T_base_flange.linear();

@@ -95,7 +95,15 @@ void Robot::validate() const {
     require(std::isfinite(max_accel[i]) && max_accel[i] > 0,
             indexed("max_accel_deg_s2", i) + " = " + number(max_accel[i] * kRadToDeg) +
                 ": must be positive");
+    if (home) {
+      const double h = (*home)[static_cast<std::size_t>(i)];
+      require(std::isfinite(h) && h >= lower[i] && h <= upper[i],
+              indexed("home_deg", i) + " = " + number(h * kRadToDeg) +
+                  ": must be within the joint's limits");
+    }
   }
+  require(collision.empty() || collision.size() == 6,
+          "collision has " + std::to_string(collision.size()) + " links, not 6");
 }
 
 double wrap_angle(double angle) noexcept {
@@ -126,6 +134,12 @@ Eigen::Isometry3d forward_kinematics(const Robot& robot, const Joints& q) noexce
   const Joints m = to_model_joints(robot, q);
   return robot.kinematic_class == KinematicClass::ur ? detail::ur_forward(robot.ur, m)
                                                      : detail::opw_forward(robot.opw, m);
+}
+
+std::array<Eigen::Isometry3d, 6> link_frames(const Robot& robot, const Joints& q) noexcept {
+  const Joints m = to_model_joints(robot, q);
+  return robot.kinematic_class == KinematicClass::ur ? detail::ur_link_frames(robot.ur, m)
+                                                     : detail::opw_link_frames(robot.opw, m);
 }
 
 SOLEPATH_IK_CLONES std::array<Joints, 8> inverse_kinematics(

@@ -58,6 +58,21 @@ Eigen::Isometry3d ur_forward(const UrParameters& p, const Joints& m) noexcept {
   return T;
 }
 
+std::array<Eigen::Isometry3d, 6> ur_link_frames(const UrParameters& p, const Joints& m) noexcept {
+  // Standard DH: T_(i-1)_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i).
+  const double d[6] = {p.d1, 0, 0, p.d4, p.d5, p.d6};
+  const double a[6] = {0, p.a2, p.a3, 0, 0, 0};
+  const double alpha[6] = {kPi / 2, 0, 0, kPi / 2, -kPi / 2, 0};
+  std::array<Eigen::Isometry3d, 6> T;
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 6; ++i) {
+    t = t * Eigen::AngleAxisd(m[static_cast<std::size_t>(i)], Eigen::Vector3d::UnitZ()) *
+        Eigen::Translation3d(a[i], 0, d[i]) * Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX());
+    T[static_cast<std::size_t>(i)] = t;
+  }
+  return T;
+}
+
 int ur_inverse(const UrParameters& p, const Eigen::Isometry3d& T_base_flange,
                std::array<Joints, 8>& out) noexcept {
   const Eigen::Matrix3d& R = T_base_flange.linear();

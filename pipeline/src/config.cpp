@@ -237,6 +237,34 @@ class Reader {
     }
   }
 
+  /// A list of mappings, each read by its item's own field table; a key no field of the item
+  /// claims is refused here (check_unknown does not look inside lists).
+  template <typename Item>
+  void records(const options::Info& info, std::vector<Item>& value) {
+    const Json* v = find(info);
+    if (!v) return;
+    if (!v->is_array()) fail(info.key, "must be a list of mappings, not " + type_name(*v));
+    std::vector<Item> items;
+    for (std::size_t i = 0; i < v->size(); ++i) {
+      const Json& item = (*v)[i];
+      const std::string key = std::string(info.key) + "[" + std::to_string(i) + "]";
+      if (!item.is_object()) fail(key, "must be a mapping, not " + type_name(item));
+      Item record{};
+      prefix_.push_back(key);
+      stack_.push_back(&item);
+      visit_fields(record, *this);
+      for (auto it = item.begin(); it != item.end(); ++it) {
+        if (!seen_.count(dotted(it.key()))) {
+          throw ConfigError(origin_ + ": unknown key '" + dotted(it.key()) + "'");
+        }
+      }
+      stack_.pop_back();
+      prefix_.pop_back();
+      items.push_back(std::move(record));
+    }
+    value = std::move(items);
+  }
+
   /// Keys present in the input that no field claimed, with their full dotted names.
   void check_unknown() const {
     std::vector<std::string> unknown;
@@ -347,6 +375,20 @@ class Writer {
       put(info, std::vector<double>(value.begin(), value.end()));
     }
   }
+  template <typename Item>
+  void records(const options::Info& info, const std::vector<Item>& value) { put(info, records_json(value)); }
+
+  /// Each item as the mapping its field table writes.
+  template <typename Item>
+  static Json records_json(const std::vector<Item>& items) {
+    Json list = Json::array();
+    for (const Item& item : items) {
+      Writer writer;
+      visit_fields(item, writer);
+      list.push_back(writer.root);
+    }
+    return list;
+  }
 
  private:
   std::vector<Json*> stack_;
@@ -397,6 +439,10 @@ class Lister {
                            : Json(std::vector<double>(value.begin(), value.end()));
     add(info, shown, values);
   }
+  template <typename Item>
+  void records(const options::Info& info, const std::vector<Item>& value) {
+    add(info, Writer::records_json(value), "list of mappings");
+  }
 
  private:
   std::string section_;
@@ -433,6 +479,8 @@ class SourceCollector {
   void choice(const options::Info& info, Rest&&...) { add(info); }
   template <typename... Rest>
   void numbers(const options::Info& info, Rest&&...) { add(info); }
+  template <typename... Rest>
+  void records(const options::Info& info, Rest&&...) { add(info); }
 
  private:
   std::string section_;
@@ -621,6 +669,14 @@ std::string effective_config_json(const JobConfig& config) {
 void CellConfig::validate() const {
   options::check_fields(*this);
   placement.validate();
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const Obstacle& o = obstacles[i];
+    const int kinds = int(!o.box.empty()) + int(!o.cylinder.empty()) + int(!o.mesh.empty());
+    if (kinds != 1) {
+      throw std::invalid_argument("obstacles[" + std::to_string(i) +
+                                  "]: give exactly one of box, cylinder and mesh");
+    }
+  }
   if (!workspace_mm.empty()) {
     for (int k = 0; k < 3; ++k) {
       if (!(workspace_mm[k] < workspace_mm[k + 3])) {

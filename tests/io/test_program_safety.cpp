@@ -588,5 +588,140 @@ TEST(ExportSafety, ThePaperSampleIsSafeWithTheDefaultsAndAGunBody) {
                           "tool body"));
 }
 
+// ---- the whole-arm collision check (docs/safety.md, "Collisions") ---------------------------
+
+/// The paper arm with its preset's collision model (the gun as link 6: a 15 mm capsule from 10 to
+/// 160 mm behind the tip, which is the flange).
+kinematics::Robot paper_arm_with_capsules() {
+  kinematics::Robot robot = paper_arm();
+  robot.collision = load_robot("paper2014").collision;
+  EXPECT_EQ(robot.collision.size(), 6u);
+  return robot;
+}
+
+/// The gun pointing straight down at TCP (450, y, 150) for y from -40 to 40 in 20 mm steps.
+std::vector<Eigen::Isometry3d> line_pointing_down() {
+  std::vector<Eigen::Isometry3d> poses;
+  for (int k = 0; k < 5; ++k) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();  // z down, x along base x
+    T.translation() = Eigen::Vector3d(450, -40 + 20 * k, 150);
+    poses.push_back(T);
+  }
+  return poses;
+}
+
+const kinematics::PairClearance* pair_of(const SafetyReport& r, const std::string& a,
+                                         const std::string& b) {
+  for (const auto& p : r.clearance) {
+    if (p.a == a && p.b == b) return &p;
+  }
+  return nullptr;
+}
+
+TEST(ExportSafety, CollisionAPathPassing4mmFromAnObstacleIsRefusedAnd6mmAccepted) {
+  // The gun's capsule (radius 15, vertical, from 25 to 145 mm above the TCP on its axis) passes a
+  // box whose face stands parallel to the path at x = 450 + 15 + gap, spanning z from 30 to 80 mm
+  // above the TCP (within the capsule's straight part): the nearest approach is the gap itself.
+  const kinematics::Robot robot = paper_arm_with_capsules();
+  const kinematics::Cell cell;
+  const kinematics::Trajectory t = from_poses(robot, cell, line_pointing_down());
+  for (const double gap : {4.0, 6.0}) {
+    CollisionSetup setup;
+    kinematics::CellObject wall;
+    wall.name = "cell.obstacles[0]";
+    wall.solid = kinematics::Solid::make_box(Eigen::Vector3d(100, 400, 50));
+    wall.T_base_object = Eigen::Isometry3d(Eigen::Translation3d(450 + 15 + gap + 50, 0, 150 + 55));
+    setup.cell = {wall};
+    const SafetyReport r = check_program_safety(t, robot, cell, nullptr, Eigen::Isometry3d::Identity(),
+                                                {}, &setup);
+    const kinematics::PairClearance* p = pair_of(r, "link6", "cell.obstacles[0]");
+    ASSERT_NE(p, nullptr);
+    EXPECT_NEAR(p->min_distance_mm, gap, 1e-3);
+    EXPECT_EQ(has_problem(r, "link6 and cell.obstacles[0] are"), gap < 5) << listed(r);
+    if (gap < 5) EXPECT_TRUE(has_problem(r, "row 0 (approach): link6 and cell.obstacles[0] are 4 mm apart")) << listed(r);
+    // Nothing else comes near: the other links stay clear of the box.
+    for (const auto& other : r.clearance) {
+      if (other.a != "link6") EXPECT_GT(other.min_distance_mm, gap) << other.a << "/" << other.b;
+    }
+  }
+}
+
+TEST(ExportSafety, CollisionAPoseThatDrivesTheForearmThroughTheTableIsRefused) {
+  const kinematics::Robot robot = paper_arm_with_capsules();
+  const kinematics::Cell cell;
+  const kinematics::Joints q = deg({0, 40, 20, 0, 40, 0});
+  // The forearm's lowest point by hand: the lower end of link 3's capsules less their radius.
+  const Eigen::Isometry3d T_link3 = kinematics::link_frames(robot, q)[2];
+  double lowest = INFINITY;
+  for (const kinematics::Capsule& c : robot.collision[2]) {
+    lowest = std::min({lowest, (T_link3 * c.a_mm).z() - c.radius_mm, (T_link3 * c.b_mm).z() - c.radius_mm});
+  }
+  const kinematics::Trajectory t = from_joints(robot, cell, {q, q, q});
+  auto table_at = [&](double top) {
+    CollisionSetup setup;
+    kinematics::CellObject table;
+    table.name = "table";
+    table.solid = kinematics::Solid::make_box(Eigen::Vector3d(3000, 3000, 40));
+    // Its near edge 150 mm in front of the base, out of link 1's way.
+    table.T_base_object = Eigen::Isometry3d(Eigen::Translation3d(150 + 1500, 0, top - 20));
+    setup.cell = {table};
+    return setup;
+  };
+  auto with_table_top = [&](double top) {
+    const CollisionSetup setup = table_at(top);
+    return check_program_safety(t, robot, cell, nullptr, Eigen::Isometry3d::Identity(), {}, &setup);
+  };
+  // 3 mm below the forearm: the pair's distance is those 3 mm, nearer than the 5 mm clearance.
+  const SafetyReport near = with_table_top(lowest - 3);
+  ASSERT_NE(pair_of(near, "link3", "table"), nullptr);
+  EXPECT_NEAR(pair_of(near, "link3", "table")->min_distance_mm, 3, 1e-6);
+  EXPECT_TRUE(has_problem(near, "link3 and table are 3 mm apart")) << listed(near);
+  // 30 mm into it: touching (0), refused, the row named.
+  const SafetyReport through = with_table_top(lowest + 30);
+  EXPECT_TRUE(has_problem(through, "row 0 (approach): link3 and table are 0 mm apart")) << listed(through);
+  const CollisionSetup deep = table_at(lowest + 30);
+  EXPECT_THROW(require_safe_program(t, robot, cell, nullptr, Eigen::Isometry3d::Identity(), {}, false,
+                                    &deep),
+               std::runtime_error);
+}
+
+TEST(ExportSafety, CollisionTheJointMoveFromHomeIsSampledAtOneDegree) {
+  // From home (all joints 0) to row 0: joint 1 turns 40 deg, so the move is 40 samples; a
+  // cylinder standing where the gun passes half way round (joint 1 at 20 deg) is met on the way
+  // though neither end comes near it.
+  const kinematics::Robot robot = paper_arm_with_capsules();
+  const kinematics::Cell cell;
+  const kinematics::Joints row = deg({40, 30, 10, 0, 50, 0});
+  const kinematics::Trajectory t = from_joints(robot, cell, {row, row, row});
+  kinematics::Joints halfway = row;
+  halfway[0] = 20 * kDeg;
+  for (std::size_t j = 1; j < 6; ++j) halfway[j] = row[j] / 2;
+  const Eigen::Vector3d gun = kinematics::link_frames(robot, halfway)[5] * Eigen::Vector3d(0, 0, -80);
+  CollisionSetup setup;
+  setup.home = kinematics::Joints{};
+  kinematics::CellObject post;
+  post.name = "cell.obstacles[0]";
+  post.solid = kinematics::Solid::make_cylinder(10, 40);
+  post.T_base_object = Eigen::Isometry3d(Eigen::Translation3d(gun));
+  setup.cell = {post};
+  const SafetyReport r = check_program_safety(t, robot, cell, nullptr, Eigen::Isometry3d::Identity(), {}, &setup);
+  EXPECT_TRUE(has_problem(r, "the joint move from home to row 0 (sample 20 of 40): link6 and cell.obstacles[0]"))
+      << listed(r);
+  EXPECT_GE(r.collision_poses, 41);
+}
+
+TEST(ExportSafety, CollisionTheToolBodyStartsAtTheFlange) {
+  // A 150 mm body behind a 10 mm nozzle with the TCP 100 mm out of the flange: 90 mm of it is in
+  // front of the flange (z from -100 to -10 in the TCP frame); at the flange itself, none.
+  const Eigen::Isometry3d out100(Eigen::Translation3d(0, 0, 100));
+  const auto solids = tool_body_solids(15, 150, 10, out100);
+  ASSERT_EQ(solids.size(), 1u);
+  EXPECT_NEAR(solids[0].solid.height_mm, 90, 1e-12);
+  EXPECT_NEAR(solids[0].T_tcp_solid.translation().z(), -55, 1e-12);
+  EXPECT_TRUE(tool_body_solids(15, 150, 10, Eigen::Isometry3d::Identity()).empty());
+  EXPECT_TRUE(tool_body_solids(0, 150, 10, out100).empty());
+}
+
 }  // namespace
 }  // namespace solepath::io

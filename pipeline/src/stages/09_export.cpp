@@ -1,12 +1,16 @@
 // The export stage (docs/stages/export.md).
 #include "stage.hpp"
 
+#include "../cell_model.hpp"
+
 #include "saved_state.hpp"
 #include "solepath/io/programs.hpp"
 #include "solepath/io/sha256.hpp"
 #include "solepath/pipeline/commands.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace solepath::pipeline {
@@ -16,6 +20,24 @@ namespace {
 using Json = nlohmann::ordered_json;
 namespace fs = std::filesystem;
 using namespace state;
+
+/// safety.clearance: one entry per pair checked, its nearest approach and where.
+Json clearance_json(const io::SafetyReport& safety) {
+  Json list = Json::array();
+  for (const kinematics::PairClearance& p : safety.clearance) {
+    if (!std::isfinite(p.min_distance_mm)) continue;
+    list.push_back({{"a", p.a}, {"b", p.b}, {"min_distance_mm", p.min_distance_mm},
+                    {"pose", joints_deg(p.q)}, {"where", p.where}});
+  }
+  return list;
+}
+
+/// safety.min_clearance_mm: the smallest of them, null when the check did not run.
+Json min_clearance_json(const io::SafetyReport& safety) {
+  double smallest = INFINITY;
+  for (const kinematics::PairClearance& p : safety.clearance) smallest = std::min(smallest, p.min_distance_mm);
+  return std::isfinite(smallest) ? Json(smallest) : Json(nullptr);
+}
 
 class ExportStage final : public Stage {
  public:
@@ -37,9 +59,14 @@ class ExportStage final : public Stage {
                                  : config.export_options.name;
     // The last line before a program exists (docs/safety.md): the rows as the controller will
     // run them, and the gun's body against the sole mesh.
+    // The whole arm, the tool and the cell (table, obstacles, sole) apart by cell.clearance_mm.
+    const std::optional<io::CollisionSetup> collision =
+        collision_setup(config, state.robot, state.cell, state.imported.mesh.get(),
+                        state.frame.T_mesh_sole);
     state.safety = io::require_safe_program(state.trajectory, state.robot, state.cell,
                                             state.imported.caster.get(), state.frame.T_mesh_sole,
-                                            config.safety, config.export_options.force);
+                                            config.safety, config.export_options.force,
+                                            collision ? &*collision : nullptr);
     constexpr std::size_t kListed = 10;
     for (std::size_t k = 0; k < std::min(state.safety.problems.size(), kListed); ++k) {
       context.warnings.push_back(state.safety.problems[k]);
@@ -82,7 +109,10 @@ class ExportStage final : public Stage {
         {"max_line_step_deg", state.safety.max_line_step_deg},
         {"min_wrist_deg", state.safety.min_wrist_deg},
         {"poses_checked", state.safety.poses_checked},
-        {"body_rays", state.safety.body_rays}};
+        {"body_rays", state.safety.body_rays},
+        {"clearance", clearance_json(state.safety)},
+        {"min_clearance_mm", min_clearance_json(state.safety)},
+        {"collision_poses", state.safety.collision_poses}};
     summary = {{names::kProgramsSection, programs},
                {names::kSafetySection, state.report[names::kSafetySection]}};
     return summary;

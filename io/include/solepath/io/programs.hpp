@@ -2,6 +2,7 @@
 // of each file; the caller writes them (atomically).
 #pragma once
 
+#include "solepath/kinematics/arm_collision.hpp"
 #include "solepath/kinematics/robot.hpp"
 #include "solepath/kinematics/stages.hpp"
 #include "solepath/options/fields.hpp"
@@ -130,6 +131,27 @@ void visit_fields(Self& o, Visitor& v) {
   v.number({"nozzle_length_mm", "mm", "the nozzle", "tool.nozzle_length_mm"}, o.nozzle_length_mm, options::kNonNegative);
 }
 
+/// The whole-arm collision check of the gate (docs/safety.md, "Collisions"): the cell's fixed
+/// objects (table, cell.obstacles, the sole as a simplified copy), the tool's solids, the home
+/// the first joint move starts from. Built by the pipeline from the job (cell.*, tool.*).
+struct CollisionSetup {
+  std::vector<kinematics::CellObject> cell;
+  std::vector<kinematics::ToolSolid> tool;
+  std::optional<kinematics::Joints> home;  ///< the joint move from here to row 0 is checked
+  double clearance_mm = 5;                 ///< cell.clearance_mm
+  double nozzle_length_mm = 0;             ///< exempt against the sole (tool.nozzle_length_mm)
+  /// No joint moves more than this between the poses the collision check samples.
+  double sample_step_deg = 1;
+};
+
+/// The tool's solids for the collision check, TCP frame: today the one body cylinder of
+/// tool.body_* on the tool axis (from nozzle_length_mm behind the TCP to nozzle_length_mm +
+/// body_length_mm behind it), cut at the flange (a tool starts at its flange: with tool.tcp at
+/// the flange, paper2014's, nothing is left and the gun is link 6). Empty for radius 0.
+std::vector<kinematics::ToolSolid> tool_body_solids(double body_radius_mm, double body_length_mm,
+                                                    double nozzle_length_mm,
+                                                    const Eigen::Isometry3d& T_flange_tcp);
+
 struct SafetyReport {
   /// One line per kind of problem (the first place it occurs, and how often); empty = safe.
   std::vector<std::string> problems;
@@ -140,6 +162,10 @@ struct SafetyReport {
   double min_wrist_deg = 0;         ///< smallest distance of the wrist from its singularity
   int poses_checked = 0;            ///< rows plus interpolated poses along the moves
   int body_rays = 0;                ///< rays cast against the sole mesh for the tool body
+  /// The collision check's pairs with their nearest approach (empty when it did not run).
+  std::vector<kinematics::PairClearance> clearance;
+  int collision_poses = 0;          ///< poses the collision check sampled
+  int collision_queries = 0;        ///< exact distances computed
   bool safe() const noexcept { return problems.empty(); }
 };
 
@@ -161,12 +187,16 @@ struct SafetyReport {
 /// - the tool body (body_radius_mm > 0) clear of the sole mesh at every pose, by rays along and
 ///   around the cylinder cast against `sole` (its mesh frame, in which the part frame is
 ///   T_mesh_part; the part frame is the sole frame, so T_mesh_part = SoleFrame::T_mesh_sole).
+/// - with `collision`: the arm, the tool and the cell at least clearance_mm apart (kinematics::
+///   ArmCollisionChecker) at every row and along every move, sampled so that no joint moves more
+///   than sample_step_deg between samples, and along the joint move from `home` to row 0.
 /// `sole` may be null when body_radius_mm is 0. Throws std::invalid_argument for invalid options.
 SafetyReport check_program_safety(const kinematics::Trajectory& trajectory,
                                   const kinematics::Robot& robot, const kinematics::Cell& cell,
                                   const geometry::RayCaster* sole,
                                   const Eigen::Isometry3d& T_mesh_part,
-                                  const SafetyOptions& options);
+                                  const SafetyOptions& options,
+                                  const CollisionSetup* collision = nullptr);
 
 /// check_program_safety, then: unsafe and not `force` -> std::runtime_error with the first
 /// problem, how many more, and "no program written" (exit 4 in the pipeline). With `force` the
@@ -175,6 +205,7 @@ SafetyReport require_safe_program(const kinematics::Trajectory& trajectory,
                                   const kinematics::Robot& robot, const kinematics::Cell& cell,
                                   const geometry::RayCaster* sole,
                                   const Eigen::Isometry3d& T_mesh_part,
-                                  const SafetyOptions& options, bool force);
+                                  const SafetyOptions& options, bool force,
+                                  const CollisionSetup* collision = nullptr);
 
 }  // namespace solepath::io

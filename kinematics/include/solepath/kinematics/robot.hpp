@@ -9,7 +9,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "solepath/kinematics/collision.hpp"
+
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +65,11 @@ struct Robot {
   Joints max_accel{};          ///< rad/s^2
   /// Empty (no mass data: the rigid_body plant is unavailable) or 6, for joints 1..6.
   std::vector<LinkInertia> links;
+  /// Empty (no collision model: the whole-arm check is unavailable) or 6 lists, for links 1..6:
+  /// capsules in each link's frame (link_frames), sized from the vendor's dimension drawing.
+  std::vector<std::vector<Capsule>> collision;
+  /// The arm's home (robot joints, rad): where every program's first joint move starts from.
+  std::optional<Joints> home;
   /// Throws std::invalid_argument naming the field when the model is inconsistent
   /// (lower >= upper, non-positive speed, sign not +-1, ...).
   void validate() const;
@@ -69,6 +77,13 @@ struct Robot {
 
 /// Flange pose in the base frame for robot joints q (either kinematic class).
 Eigen::Isometry3d forward_kinematics(const Robot& robot, const Joints& q) noexcept;
+
+/// The frame of each link (the body joint i moves) in the base frame for robot joints q; the
+/// last is the flange (forward_kinematics). OPW arms: the frames of LinkInertia (at the model's
+/// zero pose all parallel to the base; link 1 at the base origin, link 2 on axis 2, link 3 on
+/// axis 3, links 4 and 5 at the wrist centre, link 6 at the flange). UR arms: Denavit-Hartenberg
+/// frames 1..6 as Universal Robots defines them (frame i after joint i).
+std::array<Eigen::Isometry3d, 6> link_frames(const Robot& robot, const Joints& q) noexcept;
 
 /// All 8 analytic solutions for a flange pose, in robot joints, in the fixed order
 /// shoulder (front, back) x elbow (up, down) x wrist (no flip, flip):

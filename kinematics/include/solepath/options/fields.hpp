@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace solepath::options {
@@ -157,6 +158,15 @@ class Checker {
     }
   }
   void texts(const Info&, const std::vector<std::string>&) const {}
+  /// A list of records, each a struct with its own visit_fields table (cell.obstacles): every
+  /// item's fields checked, named `key[i].field`.
+  template <typename Item>
+  void records(const Info& info, const std::vector<Item>& items) const {
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      Checker inner(prefix_ + std::string(info.key) + "[" + std::to_string(i) + "].");
+      visit_fields(items[i], inner);
+    }
+  }
   template <typename E, std::size_t N>
   void choice(const Info& info, const E& value, const Choices<E, N>& choices) const {
     if (name_of(choices, value).empty()) {
@@ -171,10 +181,15 @@ class Checker {
     return text.str();
   }
 
+  Checker() = default;
+  explicit Checker(std::string prefix) : prefix_(std::move(prefix)) {}
+
  private:
-  [[noreturn]] static void fail(const Info& info, const std::string& problem) {
+  std::string prefix_;  // "obstacles[0]." inside a list of records
+  [[noreturn]] void fail(const Info& info, const std::string& problem) const {
     const bool derived = !info.source.empty();
-    throw FieldError(std::string(derived ? info.source : info.key), derived, problem);
+    throw FieldError(derived ? std::string(info.source) : prefix_ + std::string(info.key), derived,
+                     problem);
   }
 };
 

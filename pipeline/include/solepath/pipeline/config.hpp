@@ -24,6 +24,24 @@ class ConfigError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+/// One fixed obstacle of the cell (cell.obstacles): a box, a cylinder or a mesh at a pose in the
+/// robot base frame (a box's and a cylinder's pose is its centre, the cylinder along its z).
+struct Obstacle {
+  std::vector<double> box;       ///< [sx, sy, sz] mm, or empty
+  std::vector<double> cylinder;  ///< [radius, height] mm, or empty
+  std::string mesh;              ///< a mesh file in mm (its own coordinates), or empty
+  std::vector<double> pose{0, 0, 0, 0, 0, 0};  ///< [x, y, z, A, B, C] mm, deg (Z-Y'-X'')
+};
+
+template <typename Self, typename Visitor>
+  requires std::same_as<std::remove_const_t<Self>, Obstacle>
+void visit_fields(Self& o, Visitor& v) {
+  v.numbers({"box", "mm", "a box's edges [sx, sy, sz], centred on its pose"}, o.box, options::ListShape{3, true}, options::kPositive);
+  v.numbers({"cylinder", "mm", "a cylinder's [radius, height], centred on its pose, along its z"}, o.cylinder, options::ListShape{2, true}, options::kPositive);
+  v.text({"mesh", "", "a mesh file (mm) placed at the pose"}, o.mesh);
+  v.numbers({"pose", "mm, deg", "where it stands in the robot base as [x, y, z, A, B, C]"}, o.pose, options::ListShape{6}, options::kFinite);
+}
+
 struct CellConfig {
   /// The sole (part) frame in the robot base as [x, y, z, A, B, C] (mm, deg, Z-Y'-X''); empty =
   /// auto (ik places the sole, cell.placement).
@@ -33,6 +51,16 @@ struct CellConfig {
   /// The box every TCP position must stay in, base frame, [xmin, ymin, zmin, xmax, ymax, zmax]
   /// in mm; empty = no workspace limit. Checked before export (docs/safety.md).
   std::vector<double> workspace_mm;
+  // ---- the whole-arm collision check before export (docs/safety.md, "Collisions") ----
+  /// The table's [x, y] size, mm; empty = auto: the sole's footprint plus 150 mm each side.
+  std::vector<double> table_size_mm;
+  /// Fixed obstacles in the base frame.
+  std::vector<Obstacle> obstacles;
+  /// The arm's home (robot joints, deg), where the program's first joint move starts; empty =
+  /// the robot preset's home_deg.
+  std::vector<double> home_joints_deg;
+  /// Every pair of the arm, the tool and the cell stays at least this far apart.
+  double clearance_mm = 5;
   void validate() const;
 };
 
@@ -42,6 +70,10 @@ void visit_fields(Self& o, Visitor& v) {
   v.numbers({"part_pose", "mm, deg", "the sole frame in the robot base as [x, y, z, A, B, C] (Z-Y'-X''), or auto: ik places it on the table in front of the robot with the largest margin"}, o.part_pose, options::ListShape{6, true, "auto"}, options::kFinite);
   visit_fields(o.placement, v);
   v.numbers({"workspace_mm", "mm", "the box every TCP position must stay in, base frame, [xmin, ymin, zmin, xmax, ymax, zmax]; empty = none"}, o.workspace_mm, options::ListShape{6, true}, options::kFinite);
+  v.numbers({"table_size_mm", "mm", "the table's [x, y] (a 40 mm box, top at table_z_mm, centred under the sole, turned with it), or auto: the sole's footprint plus 150 mm each side, kept out of the robot's base"}, o.table_size_mm, options::ListShape{2, true, "auto"}, options::kPositive);
+  v.records({"obstacles", "", "fixed obstacles in the base frame: a list of {box: [sx, sy, sz]} or {cylinder: [radius, height]} or {mesh: FILE}, each with pose: [x, y, z, A, B, C] (its centre)"}, o.obstacles);
+  v.numbers({"home_joints_deg", "deg", "the arm's home (robot joints), where the program's first joint move starts; empty = the robot preset's home_deg"}, o.home_joints_deg, options::ListShape{6, true}, options::kFinite);
+  v.number({"clearance_mm", "mm", "every pair of links, tool, table, obstacles and sole stays this far apart at every pose and along every move"}, o.clearance_mm, options::kNonNegative);
 }
 
 struct ToolConfig {
