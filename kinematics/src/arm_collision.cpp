@@ -10,6 +10,8 @@
 #include "solepath/kinematics/arm_collision.hpp"
 
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 
@@ -74,6 +76,7 @@ struct ArmCollisionChecker::Impl {
   std::vector<Moving> moving;
   std::vector<SolidPair> solid_pairs;
   std::vector<PairClearance> pairs;
+  std::vector<int> object_scene;  // each cell object's scene index
   int poses = 0;
   int queries = 0;
 
@@ -149,24 +152,38 @@ ArmCollisionChecker::ArmCollisionChecker(const Robot& robot, const Eigen::Isomet
     m.moving.push_back(mv);
     return static_cast<int>(m.moving.size()) - 1;
   };
+  // The nozzle's exempt length cuts the capsules that ride with the TCP: link 6's, and link 5's
+  // too when the tool is on the flange's axis (joint 6 turns link 5 about that axis, which leaves
+  // a cut square to it where it is).
+  std::array<std::optional<Eigen::Isometry3d>, 6> T_tcp_link;
+  if (options.nozzle_length_mm > 0) {
+    T_tcp_link[5] = T_tcp_flange;
+    const bool axial = T_flange_tcp.linear().col(2).dot(Eigen::Vector3d::UnitZ()) > 1 - 1e-9 &&
+                       T_flange_tcp.translation().head<2>().norm() < 1e-6;
+    if (axial) {
+      const std::array<Eigen::Isometry3d, 6> zero = link_frames(robot, Joints{});
+      T_tcp_link[4] = T_tcp_flange * zero[5].inverse() * zero[4];
+    }
+  }
   for (std::size_t i = 0; i < 6; ++i) {
     Body body{static_cast<int>(i) + 1, {}, {}};
     for (const Capsule& c : robot.collision[i]) {
       const int index = add_moving(Solid::make_capsule(c), i, Eigen::Isometry3d::Identity());
       body.solids.push_back(index);
-      if (i == 5 && options.nozzle_length_mm > 0) {
-        // In the TCP frame: cut, then back into the flange frame.
-        Capsule in_tcp{T_tcp_flange * c.a_mm, T_tcp_flange * c.b_mm, c.radius_mm};
-        const Capsule original = in_tcp;
-        if (!clip_below(in_tcp, options.nozzle_length_mm)) continue;
-        if (in_tcp.a_mm == original.a_mm && in_tcp.b_mm == original.b_mm) {
-          body.against_sole.push_back(index);
-        } else {
-          const Capsule cut{T_flange_tcp * in_tcp.a_mm, T_flange_tcp * in_tcp.b_mm, c.radius_mm};
-          body.against_sole.push_back(add_moving(Solid::make_capsule(cut), i, Eigen::Isometry3d::Identity()));
-        }
-      } else {
+      if (!T_tcp_link[i]) {
         body.against_sole.push_back(index);
+        continue;
+      }
+      // In the TCP frame: cut, then back into the link's frame.
+      const Eigen::Isometry3d& T = *T_tcp_link[i];
+      Capsule in_tcp{T * c.a_mm, T * c.b_mm, c.radius_mm};
+      const Capsule original = in_tcp;
+      if (!clip_below(in_tcp, options.nozzle_length_mm)) continue;
+      if (in_tcp.a_mm == original.a_mm && in_tcp.b_mm == original.b_mm) {
+        body.against_sole.push_back(index);
+      } else {
+        const Capsule cut{T.inverse() * in_tcp.a_mm, T.inverse() * in_tcp.b_mm, c.radius_mm};
+        body.against_sole.push_back(add_moving(Solid::make_capsule(cut), i, Eigen::Isometry3d::Identity()));
       }
     }
     bodies.push_back(std::move(body));
@@ -187,6 +204,7 @@ ArmCollisionChecker::ArmCollisionChecker(const Robot& robot, const Eigen::Isomet
   };
   for (const CellObject& object : cell) {
     const int scene = m.scene.add(object.solid, object.T_base_object);
+    m.object_scene.push_back(scene);
     for (const Body& body : bodies) {
       const std::vector<int>& solids = object.is_sole ? body.against_sole : body.solids;
       if (solids.empty()) continue;
@@ -282,6 +300,16 @@ double ArmCollisionChecker::margin_mm(const Joints& q) {
     best = std::min(best, m.scene.distance(a, b) - p.allowance);
   }
   return std::max(0.0, best) - m.options.clearance_mm;
+}
+
+void ArmCollisionChecker::move_object(std::size_t index, const Eigen::Isometry3d& T_base_object) {
+  Impl& m = *impl_;
+  const int scene = m.object_scene.at(index);
+  m.scene.move(scene, T_base_object);
+  // The bounds from earlier exact distances no longer hold for its pairs.
+  for (Impl::SolidPair& p : m.solid_pairs) {
+    if (p.b < 0 && p.scene_b == scene) p.has_last = false;
+  }
 }
 
 const std::vector<PairClearance>& ArmCollisionChecker::pairs() const { return impl_->pairs; }

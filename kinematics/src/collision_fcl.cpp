@@ -1,7 +1,13 @@
 // CollisionScene on FCL 0.7 (Debian's libfcl-dev, the library MoveIt and Tesseract check with):
 // the only file that includes FCL. Capsules, boxes and cylinders are FCL's primitives (each
 // centred on its own frame, a capsule and a cylinder along z), a mesh a bounding volume hierarchy
-// of oriented boxes and rectangle-swept spheres (OBBRSS, FCL's fastest for distance queries).
+// of rectangle-swept spheres (RSS).
+//
+// A capsule against a mesh is the distance of its core segment to the mesh less its radius, the
+// segment entered as a second hierarchy of one sliver triangle: FCL then takes its mesh-to-mesh
+// path (closed-form triangle distances) instead of GJK against every nearby triangle. On the paper
+// sole (20 000 triangles) with the gun 10 mm above it that is 15 us a query instead of 3 ms,
+// with the same distance to 1e-6 mm.
 #include "solepath/kinematics/collision.hpp"
 
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -9,7 +15,7 @@
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
-#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/math/bv/RSS.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
 
@@ -26,6 +32,11 @@ namespace {
 // against a triangle) stop within this of the distance; the closed forms (capsule-capsule) are
 // exact to rounding. 1e-9 mm is far below anything the check decides on.
 constexpr double kDistanceTolerance = 1e-9;
+// The sliver triangle standing for a capsule's core segment is this wide (mm): its distances
+// differ from the segment's by at most this.
+constexpr double kSliverMm = 1e-7;
+
+using MeshModel = fcl::BVHModel<fcl::RSSd>;
 
 bool positive(double v) { return std::isfinite(v) && v > 0; }
 
@@ -43,7 +54,24 @@ Eigen::Isometry3d segment_frame(const Eigen::Vector3d& a, const Eigen::Vector3d&
 struct FclSolid {
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
   Eigen::Isometry3d T_solid_fcl = Eigen::Isometry3d::Identity();  // FCL's frame in the solid's
+  std::shared_ptr<MeshModel> core;  // a capsule's core segment, in the solid's frame
+  double core_radius = 0;
+  bool is_mesh = false;
 };
+
+std::shared_ptr<MeshModel> sliver(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d d = b - a;
+  // Any direction square to the segment (for a point, any at all).
+  Eigen::Vector3d side = d.norm() > 0 ? d.unitOrthogonal() : Eigen::Vector3d::UnitX();
+  const std::vector<Eigen::Vector3d> vertices = {a, b, b + kSliverMm * side};
+  const std::vector<fcl::Triangle> triangles = {fcl::Triangle(0, 1, 2)};
+  auto model = std::make_shared<MeshModel>();
+  model->beginModel(1, 3);
+  model->addSubModel(vertices, triangles);
+  model->endModel();
+  model->computeLocalAABB();
+  return model;
+}
 
 FclSolid to_fcl(const Solid& solid) {
   FclSolid out;
@@ -60,6 +88,8 @@ FclSolid to_fcl(const Solid& solid) {
       } else {
         out.geometry = std::make_shared<fcl::Sphered>(c.radius_mm);
       }
+      out.core = sliver(c.a_mm, c.b_mm);
+      out.core_radius = c.radius_mm;
       break;
     }
     case Solid::Kind::box:
@@ -88,12 +118,13 @@ FclSolid to_fcl(const Solid& solid) {
         }
         triangles.emplace_back(t.x(), t.y(), t.z());
       }
-      auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+      auto model = std::make_shared<MeshModel>();
       model->beginModel(static_cast<int>(triangles.size()), n);
       model->addSubModel(m.vertices, triangles);
       model->endModel();
       model->computeLocalAABB();
       out.geometry = model;
+      out.is_mesh = true;
       break;
     }
   }
@@ -169,6 +200,9 @@ double Solid::reach_mm() const {
 struct CollisionScene::Impl {
   std::vector<Eigen::Isometry3d> T_solid_fcl;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> cores;  // null but for capsules
+  std::vector<double> core_radius;
+  std::vector<char> is_mesh;
 };
 
 CollisionScene::CollisionScene() : impl_(std::make_unique<Impl>()) {}
@@ -180,6 +214,9 @@ int CollisionScene::add(const Solid& solid, const Eigen::Isometry3d& T_base_soli
   FclSolid s = to_fcl(solid);
   impl_->objects.push_back(std::make_unique<fcl::CollisionObjectd>(s.geometry));
   impl_->T_solid_fcl.push_back(s.T_solid_fcl);
+  impl_->cores.push_back(s.core ? std::make_unique<fcl::CollisionObjectd>(s.core) : nullptr);
+  impl_->core_radius.push_back(s.core_radius);
+  impl_->is_mesh.push_back(s.is_mesh);
   const int index = static_cast<int>(impl_->objects.size()) - 1;
   move(index, T_base_solid);
   return index;
@@ -191,13 +228,22 @@ void CollisionScene::move(int index, const Eigen::Isometry3d& T_base_solid) {
   const Eigen::Isometry3d T = T_base_solid * impl_->T_solid_fcl[i];
   object.setTransform(T.linear(), T.translation());
   object.computeAABB();
+  if (fcl::CollisionObjectd* core = impl_->cores[i].get()) {
+    core->setTransform(T_base_solid.linear(), T_base_solid.translation());
+    core->computeAABB();
+  }
 }
 
 int CollisionScene::size() const { return static_cast<int>(impl_->objects.size()); }
 
 double CollisionScene::distance(int i, int j) const {
-  return fcl_distance(*impl_->objects.at(static_cast<std::size_t>(i)),
-                      *impl_->objects.at(static_cast<std::size_t>(j)));
+  const Impl& m = *impl_;
+  auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
+  if (m.is_mesh.at(a) && m.cores.at(b)) std::swap(a, b);
+  if (m.is_mesh.at(b) && m.cores.at(a)) {
+    return std::max(0.0, fcl_distance(*m.cores[a], *m.objects[b]) - m.core_radius[a]);
+  }
+  return fcl_distance(*m.objects.at(a), *m.objects.at(b));
 }
 
 double CollisionScene::box_distance(int i, int j) const {

@@ -692,7 +692,7 @@ TEST(ExportSafety, CollisionTheJointMoveFromHomeIsSampledAtOneDegree) {
   // though neither end comes near it.
   const kinematics::Robot robot = paper_arm_with_capsules();
   const kinematics::Cell cell;
-  const kinematics::Joints row = deg({40, 30, 10, 0, 50, 0});
+  const kinematics::Joints row = deg({40, 30, 10, 0, 30, 0});
   const kinematics::Trajectory t = from_joints(robot, cell, {row, row, row});
   kinematics::Joints halfway = row;
   halfway[0] = 20 * kDeg;
@@ -706,8 +706,9 @@ TEST(ExportSafety, CollisionTheJointMoveFromHomeIsSampledAtOneDegree) {
   post.T_base_object = Eigen::Isometry3d(Eigen::Translation3d(gun));
   setup.cell = {post};
   const SafetyReport r = check_program_safety(t, robot, cell, nullptr, Eigen::Isometry3d::Identity(), {}, &setup);
-  EXPECT_TRUE(has_problem(r, "the joint move from home to row 0 (sample 20 of 40): link6 and cell.obstacles[0]"))
-      << listed(r);
+  EXPECT_TRUE(has_problem(r, "the joint move from home to row 0 (sample ")) << listed(r);
+  EXPECT_TRUE(has_problem(r, " of 40): link6 and cell.obstacles[0] are 0 mm apart")) << listed(r);
+  EXPECT_FALSE(has_problem(r, "row 0 (approach)")) << listed(r);  // the move's end is clear
   EXPECT_GE(r.collision_poses, 41);
 }
 

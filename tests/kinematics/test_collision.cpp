@@ -241,5 +241,20 @@ TEST(ArmCollision, SkippedQueriesNeverHideAContactAndTheMinimumStaysWithinTheSla
   EXPECT_LT(swept.distance_queries(), 201 * 21);
 }
 
+TEST(ArmCollision, TheMarginAndMovedObjectsForAPlacementSearch) {
+  // Folded as above: the nearest pairs are 20 mm apart, the margin 20 - 5. A slab far below does
+  // not change that; moved up to z = 95 it cuts link 1's column (0 to 300 mm high): 0 - 5.
+  const Robot robot = capsule_arm();
+  std::vector<CellObject> cell = {{"slab", slab(), slab_at(-1000), 0, false}};
+  ArmCollisionChecker checker(robot, Eigen::Isometry3d::Identity(), {}, cell, {});
+  const Joints folded{0, 0, 90 * kDeg, 0, 0, 0};
+  EXPECT_NEAR(checker.margin_mm(folded), 15, 1e-6);
+  checker.move_object(0, slab_at(95));
+  EXPECT_NEAR(checker.margin_mm(folded), -5, 1e-9);
+  checker.move_object(0, slab_at(-1000));
+  EXPECT_NEAR(checker.margin_mm(folded), 15, 1e-6);
+  EXPECT_TRUE(checker.pairs().front().where.empty());  // margin_mm records nothing
+}
+
 }  // namespace
 }  // namespace solepath::kinematics

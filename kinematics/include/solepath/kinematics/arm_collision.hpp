@@ -36,8 +36,9 @@ struct ArmCollisionOptions {
   /// Every pair stays at least this far apart (the models are approximations).
   double clearance_mm = 5;
   /// Against the sole only, the region within this of the TCP along the tool axis is exempt:
-  /// a link's capsule is cut where it comes nearer than that (for a robot whose last link is the
-  /// gun, paper2014, the same length of link 6).
+  /// the capsules of link 6 (and of link 5 when the tool lies on the flange's axis) are cut where
+  /// they come nearer than that (for a robot whose last link is the gun, paper2014, the same
+  /// length of link 6; for a TCP at the flange, the flange and the wrist's neck).
   double nozzle_length_mm = 0;
   /// The tool's solids against the sole; off when another model checks that pair (the pipeline's
   /// gate leaves it to the Embree cage of geometry/tool_body.hpp).
@@ -82,6 +83,11 @@ class ArmCollisionChecker {
   /// The smallest distance of any pair at q minus the clearance, mm (negative: too near), without
   /// touching pairs(): the predicate and cost a placement search can call.
   double margin_mm(const Joints& q);
+
+  /// Moves cell object `index` (in the order given to the constructor) to a new pose: for a
+  /// placement search, the sole and the table move with each candidate part pose
+  /// (T_base_object = T_base_part * T_part_object). The pairs' nearest approaches are kept.
+  void move_object(std::size_t index, const Eigen::Isometry3d& T_base_object);
 
   const std::vector<PairClearance>& pairs() const;
   int poses_checked() const;
