@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # What the whole-arm collision check costs on the paper case (issue 18: at most 30 ms): the
-# export stage's time (report.json timings.export) with the paper2014 preset, beside the same
+# export stage's time (report.json timings_ms.export) with the paper2014 preset, beside the same
 # run with a copy of the preset that has no collision model (so the gate skips that check and
 # does everything else), alternated, median of N runs each.
 #   bench/collision_cost.sh [--runs N]      (default 7; SOLEPATH_BUILD_DIR as run_scaling.sh)
@@ -25,7 +25,7 @@ sed '/^# Collision model for the whole-arm check/,$d' "$root/kinematics/robots/p
 export_ms() {  # robot, output folder
   "$bin" run "$root/samples/paper_sole.stl" -c "$root/samples/paper.yaml" --robot "$1" -o "$2" \
     >/dev/null 2>&1
-  python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["timings"]["export"])' "$2/report.json"
+  python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["timings_ms"]["export"])' "$2/report.json"
 }
 
 with=() without=()

@@ -1,5 +1,5 @@
 // The whole-arm collision check as the pipeline runs it (issue 18, parts 1-2): the paper sample
-// is collision-free and says its smallest clearance; with its part pose fixed, a thin wall
+// is collision-clear_run and says its smallest clearance; with its part pose fixed, a thin wall
 // standing across the rim and a small box round the forearm at mid-path are each refused naming
 // cell.obstacles[0] (exit 4, nothing written). The distances themselves are tested against hand
 // geometry in tests/kinematics/test_collision.cpp and tests/io/test_program_safety.cpp.
@@ -21,14 +21,14 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-struct Run {
+struct CellRun {
   CliResult cli;
   fs::path out;
   Json report;
 };
 
-Run run_paper(const std::string& name, const std::string& sets) {
-  Run run;
+CellRun run_paper(const std::string& name, const std::string& sets) {
+  CellRun run;
   run.out = scratch_dir("cell_collision_" + name);
   run.cli = run_cli("run samples/paper_sole.stl -c samples/paper.yaml -o '" + run.out.string() +
                         "' " + sets,
@@ -89,9 +89,9 @@ std::string obstacle_set(const std::string& shape, const std::vector<double>& si
 
 TEST(CellCollisionRun, ThePaperSampleIsCollisionFreeAndTheObstaclesAcrossItsPathAreRefused) {
   // 1. The default run: safe, every pair's clearance at least the 5 mm margin, the smallest said.
-  const Run free = run_paper("free", "");
-  ASSERT_EQ(free.cli.code, 0) << free.cli.err;
-  const Json& safety = free.report.at("safety");
+  const CellRun clear_run = run_paper("clear_run", "");
+  ASSERT_EQ(clear_run.cli.code, 0) << clear_run.cli.err;
+  const Json& safety = clear_run.report.at("safety");
   ASSERT_FALSE(safety.at("clearance").empty());
   double smallest = INFINITY;
   bool table = false, sole = false, self = false;
@@ -109,7 +109,7 @@ TEST(CellCollisionRun, ThePaperSampleIsCollisionFreeAndTheObstaclesAcrossItsPath
 
   // 2. The part pose fixed where the search put it, so the obstacles can be placed from this run.
   // part_pose_base is [x, y, z, qw, qx, qy, qz]; the job takes [x, y, z, A, B, C] (Z-Y'-X'').
-  const Json& part = free.report.at("cell").at("part_pose_base");
+  const Json& part = clear_run.report.at("cell").at("part_pose_base");
   ASSERT_EQ(part.size(), 7u);
   const Eigen::Quaterniond turn(part[3].get<double>(), part[4].get<double>(), part[5].get<double>(),
                                 part[6].get<double>());
@@ -118,14 +118,14 @@ TEST(CellCollisionRun, ThePaperSampleIsCollisionFreeAndTheObstaclesAcrossItsPath
                                     abc.x(), abc.y(), abc.z()};
   const std::string fixed = "--set 'cell.part_pose=" + list(pose) + "' ";
 
-  const Table rows = read_csv(free.out / "trajectory.csv");
+  const Table rows = read_csv(clear_run.out / "trajectory.csv");
   ASSERT_GT(rows.rows.size(), 20u);
   const std::vector<double>& mid = rows.rows[rows.rows.size() / 2];
   const Eigen::Vector3d tcp(mid[rows.column("x_mm")], mid[rows.column("y_mm")], mid[rows.column("z_mm")]);
 
   // A wall 2 mm thick, 60 mm long and 100 mm high standing on the rim's mid point: the nozzle
   // passes through it, so the gun (link 6 of paper2014) meets it.
-  const Run wall = run_paper("wall", fixed + obstacle_set("box", {2, 60, 100}, {tcp.x(), tcp.y(), tcp.z() + 50, 0, 0, 0}));
+  const CellRun wall = run_paper("wall", fixed + obstacle_set("box", {2, 60, 100}, {tcp.x(), tcp.y(), tcp.z() + 50, 0, 0, 0}));
   EXPECT_EQ(wall.cli.code, 4) << wall.cli.err;
   EXPECT_NE(wall.cli.err.find("cell.obstacles[0]"), std::string::npos) << wall.cli.err;
   EXPECT_FALSE(fs::exists(wall.out / "programs" / "paper_sole.src"));
@@ -138,27 +138,27 @@ TEST(CellCollisionRun, ThePaperSampleIsCollisionFreeAndTheObstaclesAcrossItsPath
     q[j] = mid[rows.column("j" + std::to_string(j + 1) + "_deg")] * 3.14159265358979323846 / 180;
   }
   const Eigen::Vector3d forearm = kinematics::link_frames(robot, q)[2] * Eigen::Vector3d(-60, 0, 130);
-  const Run box = run_paper("forearm", fixed + obstacle_set("box", {20, 20, 20}, {forearm.x(), forearm.y(), forearm.z(), 0, 0, 0}));
+  const CellRun box = run_paper("forearm", fixed + obstacle_set("box", {20, 20, 20}, {forearm.x(), forearm.y(), forearm.z(), 0, 0, 0}));
   EXPECT_EQ(box.cli.code, 4) << box.cli.err;
   EXPECT_NE(box.cli.err.find("link3 and cell.obstacles[0]"), std::string::npos) << box.cli.err;
 }
 
 TEST(CellCollisionRun, ObstacleKeysAreCheckedAndNamed) {
-  const Run both = run_paper("both_kinds", "--set 'cell.obstacles=[{box: [1, 2, 3], cylinder: [1, 2]}]'");
+  const CellRun both = run_paper("both_kinds", "--set 'cell.obstacles=[{box: [1, 2, 3], cylinder: [1, 2]}]'");
   EXPECT_EQ(both.cli.code, 2);
   EXPECT_NE(both.cli.err.find("cell.obstacles[0]: give exactly one of box, cylinder and mesh"),
             std::string::npos)
       << both.cli.err;
-  const Run unknown = run_paper("unknown_key", "--set 'cell.obstacles=[{box: [1, 2, 3], size: 4}]'");
+  const CellRun unknown = run_paper("unknown_key", "--set 'cell.obstacles=[{box: [1, 2, 3], size: 4}]'");
   EXPECT_EQ(unknown.cli.code, 2);
   EXPECT_NE(unknown.cli.err.find("cell.obstacles[0].size"), std::string::npos) << unknown.cli.err;
-  const Run negative = run_paper("negative", "--set 'cell.obstacles=[{box: [1, -2, 3]}]'");
+  const CellRun negative = run_paper("negative", "--set 'cell.obstacles=[{box: [1, -2, 3]}]'");
   EXPECT_EQ(negative.cli.code, 2);
   EXPECT_NE(negative.cli.err.find("cell.obstacles[0].box [1] = -2"), std::string::npos) << negative.cli.err;
-  const Run missing = run_paper("missing_mesh", "--set 'cell.obstacles=[{mesh: no_such_fixture.stl}]'");
+  const CellRun missing = run_paper("missing_mesh", "--set 'cell.obstacles=[{mesh: no_such_fixture.stl}]'");
   EXPECT_EQ(missing.cli.code, 3);
   EXPECT_NE(missing.cli.err.find("no_such_fixture.stl"), std::string::npos) << missing.cli.err;
-  const Run home = run_paper("home_outside", "--set 'cell.home_joints_deg=[0, 0, 0, 0, 179, 0]'");
+  const CellRun home = run_paper("home_outside", "--set 'cell.home_joints_deg=[0, 0, 0, 0, 179, 0]'");
   EXPECT_EQ(home.cli.code, 2);
   EXPECT_NE(home.cli.err.find("cell.home_joints_deg[4] = 179"), std::string::npos) << home.cli.err;
 }
