@@ -2,7 +2,7 @@ MODULE classic_sole
   ! solepath 0.1.0: glue bead along the sole rim, ABB RAPID (IRC5)
   ! input: classic_sole.stl
   ! input sha256: aaf68b98ad945faab586453abc21ac68dc27834752645b7afbae772836c35922
-  ! config hash: eea1ba181a6db442d2a2460d080cb9049233a1903b547c486954e8bb2ae517f4
+  ! config hash: be427d45a1d2fdab1403f13f2eb06c1118c79469e337a1c23bc7fd9b6a81a778
   ! robot: paper2014 (no vendor, parameters unverified)
   ! tool, TCP in the flange frame: X 0.000 Y 0.000 Z 0.000 mm, A 0.0000 B 0.0000 C 0.0000 deg
   ! work object, sole (part) frame in the robot base frame: X 300.000 Y 0.000 Z 220.993 mm, A 90.0000 B 0.0000 C 0.0000 deg
