@@ -4,9 +4,9 @@
 // is at least its last exact distance minus how far either solid can have moved since (a rigid
 // motion moves no point of a solid by more than the shift of its origin plus the turn's angle
 // times the solid's reach), and at least the gap between the solids' bounding boxes. When that
-// lower bound is beyond the clearance and no more than kReportSlackMm below the pair's nearest
-// approach so far, the pose cannot make a contact nor lower the reported minimum by more than the
-// slack, and the exact query is skipped.
+// lower bound is beyond the clearance and no more than the slack (kReportSlackMm, and a share of
+// the distance beyond the clearance) below the pair's nearest approach so far, the pose cannot
+// make a contact nor lower the reported minimum by more than the slack: the query is skipped.
 #include "solepath/kinematics/arm_collision.hpp"
 
 #include <algorithm>
@@ -19,9 +19,12 @@ namespace solepath::kinematics {
 
 namespace {
 
-// A pair's reported nearest approach is within this of the exact minimum over the poses checked
-// (every contact is still found exactly: the skip needs the bound beyond the clearance).
+// A pair's reported nearest approach is within kReportSlackMm plus kReportSlackShare of its
+// distance beyond the clearance of the exact minimum over the poses checked: exact where it
+// matters, near the clearance, and cheap for pairs far apart (every contact is still found: the
+// skip needs the bound beyond the clearance).
 constexpr double kReportSlackMm = 0.1;
+constexpr double kReportSlackShare = 0.1;
 
 // Body numbers for the self pairs: links 1..6, the tool 7.
 constexpr int kTool = 7;
@@ -248,7 +251,9 @@ std::vector<Contact> ArmCollisionChecker::check(const Joints& q, const std::stri
   for (Impl::SolidPair& p : m.solid_pairs) {
     PairClearance& pair = m.pairs[static_cast<std::size_t>(p.pair)];
     const double contact_below = m.options.clearance_mm + p.allowance;
-    const double report_below = pair.min_distance_mm + p.allowance - kReportSlackMm;
+    const double beyond = std::max(0.0, pair.min_distance_mm - m.options.clearance_mm);
+    const double report_below =
+        pair.min_distance_mm + p.allowance - kReportSlackMm - kReportSlackShare * beyond;
     const double bound = m.lower_bound(p);
     if (bound >= contact_below && bound >= report_below) continue;
     const double d = m.exact(p) - p.allowance;

@@ -220,7 +220,7 @@ TEST(ArmCollision, ALinkOverATableIsItsHeightAboveTheTopLessItsRadius) {
 
 TEST(ArmCollision, SkippedQueriesNeverHideAContactAndTheMinimumStaysWithinTheSlack) {
   // Sweep joint 1 over a slab: the pair's distance changes with the pose; the pruned checker's
-  // nearest approach equals the one of a checker asked pose by pose, to the report's 0.1 mm.
+  // nearest approach equals the one of a checker asked pose by pose, to the report's slack.
   const Robot robot = capsule_arm();
   std::vector<CellObject> cell = {{"slab", slab(), at(0, 0, -20 + 100), 0, false}};
   ArmCollisionChecker swept(robot, Eigen::Isometry3d::Identity(), {}, cell, {});
@@ -235,7 +235,8 @@ TEST(ArmCollision, SkippedQueriesNeverHideAContactAndTheMinimumStaysWithinTheSla
   double pruned = INFINITY;
   for (const PairClearance& p : swept.pairs()) pruned = std::min(pruned, p.min_distance_mm);
   EXPECT_GE(pruned, exact - 1e-9);
-  EXPECT_LE(pruned, exact + 0.1);
+  // Within the slack: 0.1 mm plus a tenth of the distance beyond the 5 mm clearance.
+  EXPECT_LE(pruned, exact + 0.1 + 0.1 * std::max(0.0, exact - 5));
   // 21 pairs of solids (links 1 and 3 have two capsules each: 8 against the slab, 13 of the
   // arm against itself) at 201 poses: the bounds spared some of the exact queries.
   EXPECT_LT(swept.distance_queries(), 201 * 21);
