@@ -1,9 +1,10 @@
 # The boot in ../shared/data/boot/ ("Boot" by inciprocal, CC BY 4.0; metres, tread along -y) on
 # the KUKA KR 6 R700: glue round the tread side's rim, the sole placed automatically.
 #   solepath run ../shared/data/boot/boot.obj -c samples/boot.yaml -o out
-# Measured (BootRim.JobFileServesEveryPointWithin5DegAndWritesThePrograms): 208 points, every
-# one on one branch, largest joint step 3.9 deg (the closing step 1.7 deg), the 30 mm x 150 mm
-# gun body clear of the heel breast, the KRL programs written.
+# Measured with no TCP (BootRim.JobFileServesEveryPointWithin5DegAndWritesThePrograms, before the
+# tool presets): 208 points, every one on one branch, largest joint step 3.9 deg, the 30 mm x
+# 150 mm gun body clear of the heel breast, the KRL programs written. NOT SERVED at present with
+# the real 150 mm gun (issue 16 is open; the test is disabled and says why).
 robot: kuka_kr6_r700    # a small arm (700 mm reach) for a 307 mm boot: see cell.table_z_mm
 orient:
   up: "-y"              # the tread side: orient's automatic choice is not confident on a whole boot

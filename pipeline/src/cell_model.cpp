@@ -25,6 +25,8 @@ std::shared_ptr<kinematics::CollisionMesh> collision_mesh(const geometry::TriMes
   return out;
 }
 
+constexpr double kKeepOutSlackMm = 1;
+
 /// How far from the base's axis the table must stay: the radius link 1 sweeps below the table's
 /// top (plus the clearance), so the table never reaches under the robot's base.
 double base_keep_out_mm(const kinematics::Robot& robot, double top_z_mm, double clearance_mm) {
@@ -35,7 +37,9 @@ double base_keep_out_mm(const kinematics::Robot& robot, double top_z_mm, double 
     if (std::min(a.z(), b.z()) - c.radius_mm >= top_z_mm + clearance_mm) continue;
     radius = std::max({radius, a.head<2>().norm() + c.radius_mm, b.head<2>().norm() + c.radius_mm});
   }
-  return radius > 0 ? radius + clearance_mm : 0;
+  // Cut back a little further than the clearance itself: at exactly the clearance the check,
+  // which refuses "less than", would decide by rounding.
+  return radius > 0 ? radius + clearance_mm + kKeepOutSlackMm : 0;
 }
 
 }  // namespace

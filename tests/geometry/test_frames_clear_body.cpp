@@ -117,16 +117,20 @@ TEST(FramesCone, WhereNoAxisOfTheConeClearsThePostTheSmallestClearingLeanIsOffer
   EXPECT_EQ(tools.beyond_tolerance_points, int(path.points.size()));
   for (std::size_t i = 0; i < tools.candidates.size(); ++i) {
     const auto& cone = tools.candidates[i];
-    ASSERT_EQ(cone.size(), 14u) << "the 13 of the cone and the clearing lean";
+    ASSERT_GT(cone.size(), 13u) << "the 13 of the cone and the clearing leans";
+    ASSERT_LE(cone.size(), 13u + 12u);
     const Eigen::Vector3d nominal = -tools.T_part_tcp[i].linear().col(2);
     for (std::size_t c = 0; c < 13; ++c) {
       EXPECT_FALSE(cone[c].body_clear) << "point " << i << " candidate " << c;
     }
-    const AxisCandidate& clearing = cone.back();
-    EXPECT_TRUE(clearing.body_clear);
-    EXPECT_GT(clearing.lean_deg, 15);
-    // Clear by the solids' own equations (frames tests a body 1.5 mm larger all round).
-    EXPECT_FALSE(body_cuts(tools.T_part_tcp[i].translation(), clearing.lean * nominal)) << i;
+    for (std::size_t c = 13; c < cone.size(); ++c) {
+      const AxisCandidate& clearing = cone[c];
+      EXPECT_TRUE(clearing.body_clear);
+      EXPECT_GT(clearing.lean_deg, 15);
+      // Clear by the solids' own equations (frames tests a body 1.5 mm larger all round).
+      EXPECT_FALSE(body_cuts(tools.T_part_tcp[i].translation(), clearing.lean * nominal))
+          << "point " << i << " candidate " << c;
+    }
   }
 }
 

@@ -255,7 +255,9 @@ std::vector<Case> make_corpus(const fs::path& dir) {
     // A sole 400 mm long (the longest a sole may be) on the Staubli TX40 where a 270 mm sole is
     // reachable (the control case below): the toe and heel lie beyond the arm's reach.
     write(dir / "long_sole.stl", io::stl_binary(sample_mesh(400, 3000), "long sole"));
-    const std::string cell = " --robot staubli_tx40 --set 'cell.part_pose=[370, 0, 130, 90, 0, 0]'";
+    // (The default 150 mm gun lengthens the arm's reach: the sole lies further out than the
+    // control's 370 mm.)
+    const std::string cell = " --robot staubli_tx40 --set 'cell.part_pose=[520, 0, 130, 90, 0, 0]'";
     cases.push_back({"sole_too_large_for_the_robot", "run " + q("long_sole.stl") + job + cell, 4,
                      "ik: ", {"out of reach"}});
   }

@@ -22,8 +22,11 @@ TEST(IkClosure, PaperCaseWithA25DegLeadClosesTheLoop) {
   const auto report = nlohmann::json::parse(read_file(out / "report.json"));
   for (int turns : report.at("ik").at("closing_turns").get<std::vector<int>>()) EXPECT_EQ(turns, 0);
   const io::CsvTable joints = io::read_csv(out / "debug/06_ik/joints.csv");
+  // Every checked pose: the 146 rim points and the intermediate poses ik added (rim_i -1).
   const std::size_t n = joints.rows();
-  ASSERT_EQ(n, 146u);
+  std::size_t rim_points = 0;
+  for (std::size_t i = 0; i < n; ++i) rim_points += joints.number(i, joints.column("rim_i")) >= 0;
+  ASSERT_EQ(rim_points, 146u);
   double worst = 0, closing = 0;
   for (std::size_t i = 0; i < n; ++i) {
     for (int j = 1; j <= 6; ++j) {
@@ -36,7 +39,8 @@ TEST(IkClosure, PaperCaseWithA25DegLeadClosesTheLoop) {
       if (i + 1 == n) closing = std::max(closing, step);
     }
   }
-  // ik.max_step_deg (10, the job's default) bounds every step; the closing one is like the rest.
+  // ik.max_step_deg (10, the job's default) bounds every step between checked poses; the
+  // closing one is like the rest.
   EXPECT_LE(worst, 10.0);
   EXPECT_LE(closing, 5.0);
   RecordProperty("max_joint_step_deg", std::to_string(worst));

@@ -85,8 +85,10 @@ TEST(ExportSafetyRun, AJointMarginLargerThanThePathHasRefusesTheProgram) {
 
 TEST(ExportSafetyRun, AWideGunBodyOnTheCrownedSoleIsRefusedAndForceWritesItWithWarnings) {
   // A 40 mm radius body with no nozzle rests its end face on the rim; 40 mm inward the crowned,
-  // heel-lifted top rises above that face, so the body cuts the sole.
-  const std::string wide = "--set tool.body_radius_mm=40 --set tool.nozzle_length_mm=0 ";
+  // heel-lifted top rises above that face, so the body cuts the sole. The axis stays on the
+  // normal (frames.tolerance_deg 0): with a cone, ik would lean away or refuse before export.
+  const std::string wide =
+      "--set tool.body_radius_mm=40 --set tool.nozzle_length_mm=0 --set frames.tolerance_deg=0 ";
   const PaperRun refused = run_paper("wide_body", wide);
   EXPECT_EQ(refused.cli.code, 4);
   const std::string line = last_line(refused.cli.err);

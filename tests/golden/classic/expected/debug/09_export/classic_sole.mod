@@ -2,7 +2,7 @@ MODULE classic_sole
   ! solepath 0.1.0: glue bead along the sole rim, ABB RAPID (IRC5)
   ! input: classic_sole.stl
   ! input sha256: aaf68b98ad945faab586453abc21ac68dc27834752645b7afbae772836c35922
-  ! config hash: 5c4fd35fd0c73d747a16491cb08e046bb21b58a8dda0cad32afc3f5b90301168
+  ! config hash: 0fb3d23c7083b73c0f12e4d0f34bf1f6f8fad0d90ecba6a9e9fdf47721c202b9
   ! robot: paper2014 (no vendor, parameters unverified)
   ! tool, TCP in the flange frame: X 0.000 Y 0.000 Z 0.000 mm, A 0.0000 B 0.0000 C 0.0000 deg
   ! work object, sole (part) frame in the robot base frame: X 300.000 Y 0.000 Z 220.993 mm, A 90.0000 B 0.0000 C 0.0000 deg

@@ -2,7 +2,7 @@ MODULE paper_sole
   ! solepath 0.1.0: glue bead along the sole rim, ABB RAPID (IRC5)
   ! input: paper_sole.stl
   ! input sha256: f29767e35fc10b4b13eb79c7507e57a28f7dabddce2b755f425b58db24df2bbb
-  ! config hash: e98b8d241b130ec7670c3d71af1076604366881761da8e7cde5dd953a19fedbd
+  ! config hash: 3265b0307fa8720d4cc77e913cea06b74a0eabc61e316abbd14d785d41703365
   ! robot: paper2014 (no vendor, parameters unverified)
   ! tool, TCP in the flange frame: X 0.000 Y 0.000 Z 0.000 mm, A 0.0000 B 0.0000 C 0.0000 deg
   ! work object, sole (part) frame in the robot base frame: X 300.000 Y 0.000 Z 220.993 mm, A 90.0000 B 0.0000 C 0.0000 deg
