@@ -271,6 +271,13 @@ std::vector<AxisCandidate> cone_candidates(const FramesOptions& o, const Eigen::
     c.body_clear = !test_body || !body_meets_sole(*sole, o, tcp, c.lean * a);
     out.push_back(c);
   };
+  // Beyond the cone only axes that clear are offered.
+  auto add_if_clear = [&](const Eigen::Vector3d& rotation_vector) {
+    add(rotation_vector);
+    if (out.back().body_clear) return true;
+    out.pop_back();
+    return false;
+  };
   add(Eigen::Vector3d::Zero());
   for (std::size_t r = 0; r < kConeRings.size(); ++r) {
     const double lean = kConeRings[r] * o.tolerance_deg * kDeg;
@@ -294,9 +301,7 @@ std::vector<AxisCandidate> cone_candidates(const FramesOptions& o, const Eigen::
     // leaned further that way until the body clears.
     for (double lean = smallest; smallest > 0 && lean <= kMaxBeyondLeanDeg * kDeg + 1e-9;
          lean += kLeanStepDeg * kDeg) {
-      add(lean * more.normalized());
-      if (out.back().body_clear) break;
-      out.pop_back();
+      if (add_if_clear(lean * more.normalized())) break;
     }
     for (int level = 0; smallest > 0 && level < 3 && out.size() - before < kBeyondChoices; ++level) {
       const double lean = smallest + level * kLeanStepDeg * kDeg;
@@ -307,8 +312,7 @@ std::vector<AxisCandidate> cone_candidates(const FramesOptions& o, const Eigen::
         if (angle_deg(std::cos(lean) * a + std::sin(lean) * towards, normal) > kMaxBeyondToNormalDeg) {
           continue;
         }
-        add(lean * a.cross(towards));
-        if (!out.back().body_clear) out.pop_back();
+        add_if_clear(lean * a.cross(towards));
       }
     }
   }
